@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Run time against error of the ADR load stepping (MODEL.md 6.2) on the coarse intact case:
+# Run time against error of the ADR load stepping (docs/model.md §6.2) on the coarse intact case:
 # the paper's one iteration per 5e-8 m increment, larger increments, and increments iterated
 # to a residual tolerance. Prints a CSV table. Usage: bench/adr_tradeoff.sh [BUILD_DIR] [OUT_DIR]
 set -euo pipefail
