@@ -15,7 +15,6 @@
 namespace pdp::app {
 
 int bench_command(const BenchArgs& args) {
-  if (args.threads > 0) omp_set_num_threads(args.threads);
   Case c;
   c.name = "bench";
   c.grid.dx = 1e-3;

@@ -29,6 +29,7 @@ RunResult execute_run(Case kase, const std::filesystem::path& dir, const RunArgs
 
 // The convergence study of the paper's Figs. 9-10: the case at several horizons with m fixed
 // and at several m with the horizon fixed; a table of peak stress, peak strain and wall time.
+// An existing study folder of the same case is continued: finished variants are skipped.
 struct StudyArgs {
   std::string case_file;
   std::filesystem::path out;
@@ -37,7 +38,7 @@ struct StudyArgs {
   double horizon = 4e-3;                            // horizon of the m series, m
   std::vector<int> ms = {2, 3, 4};
   int threads = 0;
-  bool force = false;
+  bool force = false, resume = false;  // resume: fail unless there is a study to continue
 };
 int study_command(const StudyArgs& args);
 

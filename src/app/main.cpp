@@ -1,14 +1,34 @@
 // pdpipe: bond-based peridynamics for rock-like materials, from case file to images.
+#include <cstdlib>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <omp.h>
+#include <unistd.h>
 
 #include "app/commands.hpp"
 #include "pipeline/image_diff.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/x_server.hpp"
 
+namespace {
+
+// OpenMP threads that finish a parallel loop first spin at its barrier (libgomp: 300000 spins)
+// before they sleep. On a shared machine, a spinning thread takes the CPU from its team mate
+// that shares a core with another busy process, and 2 threads ran 6-10x slower than 1 (three
+// barriers per step). Waiting passively costs next to nothing on an idle machine
+// (bench/busy_core.sh). libgomp reads its environment when it is loaded, before main, so the
+// default is set by executing the program once more; a user's own setting is kept.
+void default_to_passive_wait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then run with the spinning default
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  default_to_passive_wait(argv);
   using namespace pdp::app;
   CLI::App app{"pdpipe: crack growth in rock-like materials with bond-based peridynamics"};
   app.require_subcommand(1);
@@ -52,7 +72,9 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--horizon", study.horizon, "Horizon of the fixed-horizon series, m");
   study_cmd->add_option("--ms", study.ms, "m values of the fixed-horizon series")->delimiter(',');
   study_cmd->add_option("--threads", study.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
-  study_cmd->add_flag("--force", study.force, "Replace an existing study folder");
+  auto* study_force = study_cmd->add_flag("--force", study.force, "Replace an existing study folder");
+  study_cmd->add_flag("--resume", study.resume, "Continue a stopped study (also what a rerun without --force does)")
+      ->excludes(study_force);
 
   pdp::pipeline::RenderOptions render;
   std::filesystem::path render_dir;
@@ -77,6 +99,9 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--max", diff_max, "Largest accepted difference (about the number of clearly different pixels)");
 
   CLI11_PARSE(app, argc, argv);
+  // One place for the thread count of every computing command (0: OpenMP's default).
+  const int threads = *run_cmd ? run.threads : *bench_cmd ? bench.threads : *study_cmd ? study.threads : 0;
+  if (threads > 0) omp_set_num_threads(threads);
   try {
     if (*run_cmd) return run_command(run);
     if (*bench_cmd) return bench_command(bench);

@@ -93,7 +93,6 @@ int run_command(const RunArgs& args) {
       fs::remove_all(dir);
     }
   }
-  if (args.threads > 0) omp_set_num_threads(args.threads);
   const RunResult result = execute_run(kase, dir, args);
   return result.stopped ? 130 : 0;
 }
