@@ -19,6 +19,13 @@ add_subdirectory(pipeline)
 add_test(NAME cli_run_folder_refusals_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run_folder_refusals_resume PROPERTIES TIMEOUT 300)
+add_test(NAME cli_study_threads_stop_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_study.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_study_threads_stop_resume PROPERTIES TIMEOUT 300)
+# OpenMP threads wait passively unless the user set a policy (src/app/main.cpp): libgomp prints
+# the spin count it runs with, 0 for passive, once per exec.
+add_test(NAME cli_openmp_passive_wait COMMAND bash -c
+  "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose $<TARGET_FILE:pdpipe> bench --points 100 --steps 1 2>&1 | grep -q \"GOMP_SPINCOUNT = '0'\" && ! OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose $<TARGET_FILE:pdpipe> bench --points 100 --steps 1 2>&1 | grep -q \"GOMP_SPINCOUNT = '0'\"")
 
 # ParaView views (paraview/README.md): each state, and views.py, must open a fresh small run
 # with Debian's pvbatch and render a non-blank picture. Fails (does not skip) when ParaView
