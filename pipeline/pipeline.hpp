@@ -20,7 +20,8 @@ struct RenderOptions {
 };
 
 // Writes RUNDIR/images/damage_final.png, sed_final.png, stress_strain.png (and the optional
-// ones). Throws std::runtime_error naming the missing file when the folder is incomplete.
+// ones); a figure of a field the frames do not hold (output.fields) is skipped, saying so on
+// stderr. Throws std::runtime_error naming the missing file when the folder is incomplete.
 void render_run(const std::filesystem::path& rundir, const RenderOptions& options);
 
 // Tiles the final damage images of several runs, each with its label, into one PNG.

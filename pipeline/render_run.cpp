@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -112,6 +113,14 @@ void write_deformed(vtkUnstructuredGrid* frame, const std::string& name, double 
   write_field_png(image, width, png);
 }
 
+// True when the frame holds point array `name`; else says on stderr which figure goes undrawn.
+bool can_draw(vtkUnstructuredGrid* frame, const char* name, const char* figure) {
+  if (frame->GetPointData()->GetArray(name)) return true;
+  std::cerr << fmt::format("pdpipe: render: skipped {}: the frames hold no '{}' (output.fields)\n",
+                           figure, name);
+  return false;
+}
+
 }  // namespace
 
 void render_run(const fs::path& rundir, const RenderOptions& options) {
@@ -122,12 +131,15 @@ void render_run(const fs::path& rundir, const RenderOptions& options) {
   auto flaws = read_flaws(rundir);
   const fs::path images = rundir / "images";
 
-  write_damage(last, name, flaws, options.width, images / "damage_final.png");
-  write_sed(last, name, flaws, options.width, images / "sed_final.png");
+  // Figures of fields the case did not ask for (output.fields) are skipped, not an error.
+  const bool damage = can_draw(last, "damage", "damage_final.png");
+  if (damage) write_damage(last, name, flaws, options.width, images / "damage_final.png");
+  if (can_draw(last, "strain_energy_density", "sed_final.png"))
+    write_sed(last, name, flaws, options.width, images / "sed_final.png");
   write_response_chart(rundir, name, options.width, images / "stress_strain.png");
-  if (options.deformed)
+  if (options.deformed && damage && can_draw(last, "displacement", "deformed_final.png"))
     write_deformed(last, name, options.magnify, options.width, images / "deformed_final.png");
-  if (options.every_frame) {
+  if (options.every_frame && damage) {
     for (const FrameEntry& f : frames) {
       auto frame = read_frame(f.file);
       const auto step = static_cast<long>(std::lround(field_number(frame, "step")));

@@ -33,10 +33,11 @@ constexpr double kFlawWidth = 1e-3;
 constexpr double kBandHalfWidth = 1.5e-3;
 constexpr double kStrainRate = kPeakStrain * 1.5 / kSteps;  // strain per step
 
-// Stress rising linearly and softening after a single peak (kPeakStressMPa at kPeakStrain).
-double synthetic_stress(double strain) {
-  const double r = strain / kPeakStrain;
-  return kPeakStressMPa * r * std::exp(1.0 - r);
+// Stress rising linearly and softening after a single peak (kPeakStressMPa at kPeakStrain);
+// under tension both are negative (compression counts positive).
+double synthetic_stress(double strain, bool tension) {
+  const double r = std::fabs(strain) / kPeakStrain;
+  return (tension ? -1.0 : 1.0) * kPeakStressMPa * r * std::exp(1.0 - r);
 }
 
 void add_scalar(vtkFieldData* fd, const char* name, double v) {
@@ -61,7 +62,7 @@ Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
   const double ex = std::cos(t), ey = std::sin(t);
   const double reach = (run.frames > 1 ? static_cast<double>(k) / (run.frames - 1) : 1.0) *
                        std::hypot(cx, cy);
-  const double strain = kStrainRate * step;
+  const double strain = (run.tension ? -1.0 : 1.0) * kStrainRate * step;
 
   const int rows = run.ny + 2 * kLayerRows;
   const vtkIdType n = static_cast<vtkIdType>(run.nx) * rows;
@@ -88,15 +89,16 @@ Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
       // Uniaxial compression with Poisson expansion (nu = 0.25), centred on the plate.
       u->SetTuple3(id, 0.25 * strain * (x - cx), -strain * (y - cy), 0.0);
       // Energy concentrated around the band, spanning several decades.
-      sed->SetValue(id, 1e5 * strain / kPeakStrain * std::exp(-across / 4e-3) + 1.0);
+      sed->SetValue(id, 1e5 * std::fabs(strain) / kPeakStrain * std::exp(-across / 4e-3) + 1.0);
     }
   }
   auto grid = Ptr<vtkUnstructuredGrid>::New();
   grid->SetPoints(points);
   grid->SetCells(VTK_VERTEX, cells);
   for (vtkDataArray* a : {static_cast<vtkDataArray*>(u), static_cast<vtkDataArray*>(damage),
-                          static_cast<vtkDataArray*>(sed), static_cast<vtkDataArray*>(region)})
+                          static_cast<vtkDataArray*>(region)})
     grid->GetPointData()->AddArray(a);
+  if (run.sed) grid->GetPointData()->AddArray(sed);
 
   vtkFieldData* fd = grid->GetFieldData();
   auto step_array = Ptr<vtkIntArray>::New();
@@ -105,7 +107,7 @@ Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
   fd->AddArray(step_array);
   add_scalar(fd, "time", static_cast<double>(step));
   add_scalar(fd, "dx", kDx);
-  add_scalar(fd, "axial_stress_MPa", run.axial ? synthetic_stress(strain) : 0.0);
+  add_scalar(fd, "axial_stress_MPa", run.axial ? synthetic_stress(strain, run.tension) : 0.0);
   add_scalar(fd, "axial_strain", run.axial ? strain : 0.0);
   if (!run.case_name.empty()) {
     auto name = Ptr<vtkStringArray>::New();
@@ -165,8 +167,8 @@ void write_synthetic_run(const fs::path& dir, const SyntheticRun& run) {
   std::ofstream csv(dir / "response.csv");
   csv << "step,time,axial_strain,axial_stress_MPa,broken_bonds,kinetic_energy\n";
   for (int s = 0; s <= kSteps; ++s) {
-    const double strain = kStrainRate * s;
-    const double stress = run.axial ? synthetic_stress(strain) : 0.0;
+    const double strain = (run.tension ? -1.0 : 1.0) * kStrainRate * s;
+    const double stress = run.axial ? synthetic_stress(strain, run.tension) : 0.0;
     const int broken = s < kSteps / 2 ? 0 : (s - kSteps / 2) * (s - kSteps / 2);
     csv << s << ',' << s << ',' << (run.axial ? strain : 0.0) << ',' << stress << ',' << broken
         << ",0\n";

@@ -15,6 +15,8 @@ struct SyntheticRun {
   std::string case_name = "synthetic";  // empty: no case_name field (label from the folder)
   bool axial = true;             // false: traction case, axial stress zero throughout
   bool flaw_file = true;         // write flaws.vtp
+  bool tension = false;          // axial strain and stress negative (docs/run-folder.md signs)
+  bool sed = true;               // strain_energy_density in the frames (output.fields)
   int frames = 3;
 };
 

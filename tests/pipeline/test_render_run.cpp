@@ -3,14 +3,18 @@
 #include "pipeline/image_diff.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/png_capture.hpp"
+#include "pipeline/response_chart.hpp"
 #include "reference_case.hpp"
 
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -112,6 +116,131 @@ TEST(RenderRun, StressStrainChartIsDrawn) {
   EXPECT_GT(colours, 20u);   // curve, peak marker, antialiased text
 }
 
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+  return fields;
+}
+
+// The axis checks of a chart of `rundir` drawn `width` px wide: each range covers the data of
+// its column and the origin; 3 to 7 ticks inside the range; adjacent labels do not touch.
+void expect_sane_axes(const fs::path& rundir, int width) {
+  const ChartAxes axes = response_chart_axes(rundir);
+  std::ifstream csv(rundir / "response.csv");
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t xi = column(axes.x_column), yi = column(axes.y_column);
+  ASSERT_LT(xi, header.size());
+  ASSERT_LT(yi, header.size());
+  std::vector<double> xs, ys;
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> row = split(line);
+    xs.push_back(std::stod(row.at(xi)));
+    ys.push_back(std::stod(row.at(yi)));
+  }
+  // Label font of the chart: 85 % of 2.4 % of the width; Arial digits, '.' and '-' are at most
+  // 0.6 em wide; the plot takes at least 75 % of the width.
+  const double glyph_px = 0.6 * 0.85 * std::max(9, width * 24 / 1000);
+  const double plot_px = 0.75 * width;
+  for (const auto& [t, data] : {std::pair{axes.x, xs}, std::pair{axes.y, ys}}) {
+    const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
+    EXPECT_LE(t.lo, std::min(*lo, 0.0));
+    EXPECT_GE(t.hi, std::max(*hi, 0.0));
+    ASSERT_GE(t.at.size(), 3u);
+    EXPECT_LE(t.at.size(), 7u);
+    EXPECT_GE(t.at.front(), t.lo);
+    EXPECT_LE(t.at.back(), t.hi);
+    for (size_t i = 1; i < t.at.size(); ++i) {
+      const double gap_px = (t.at[i] - t.at[i - 1]) / (t.hi - t.lo) * plot_px;
+      const double half_labels_px = 0.5 * glyph_px * static_cast<double>(t.labels[i].size() + t.labels[i - 1].size());
+      EXPECT_GT(gap_px, half_labels_px + glyph_px) << t.labels[i - 1] << " and " << t.labels[i];
+    }
+  }
+}
+
+// Blue curve pixels: the rows and columns they span, as fractions of the image.
+std::pair<double, double> curve_span(const fs::path& png) {
+  auto img = read_png(png);
+  int d[3];
+  img->GetDimensions(d);
+  const auto* p = static_cast<const unsigned char*>(img->GetScalarPointer());
+  const int c = img->GetNumberOfScalarComponents();
+  int x0 = d[0], x1 = -1, y0 = d[1], y1 = -1;
+  for (int y = 0; y < d[1]; ++y)
+    for (int x = 0; x < d[0]; ++x) {
+      const unsigned char* q = p + (static_cast<ptrdiff_t>(y) * d[0] + x) * c;
+      if (std::abs(q[0] - 31) < 25 && std::abs(q[1] - 119) < 25 && std::abs(q[2] - 180) < 25) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+  return {static_cast<double>(x1 - x0) / d[0], static_cast<double>(y1 - y0) / d[1]};
+}
+
+// The widest run of inked columns in the strip of `rows` (the label font size) pixel rows just
+// below the chart's bottom axis, gaps under half the font (between glyphs) bridged: one x-axis
+// label, or several that run together when they overlap.
+int widest_label_run(const fs::path& png, int rows) {
+  auto img = read_png(png);
+  int d[3];
+  img->GetDimensions(d);
+  const auto* p = static_cast<const unsigned char*>(img->GetScalarPointer());
+  const int c = img->GetNumberOfScalarComponents();
+  auto dark = [&](int x, int y) {
+    const unsigned char* q = p + (static_cast<ptrdiff_t>(y) * d[0] + x) * c;
+    return q[0] < 128 && q[1] < 128 && q[2] < 128;
+  };
+  int axis = -1;  // lowest row (VTK images start at the bottom) more than half dark: the axis
+  for (int y = 0; y < d[1] / 2 && axis < 0; ++y) {
+    int n = 0;
+    for (int x = 0; x < d[0]; ++x) n += dark(x, y);
+    if (n > d[0] / 2) axis = y;
+  }
+  if (axis < 0) return d[0];
+  const int bridge = std::max(3, rows / 2);
+  int widest = 0, run = 0, gap = bridge;
+  for (int x = 0; x < d[0]; ++x) {
+    bool inked = false;
+    for (int y = std::max(0, axis - 2 - rows); y < axis - 2; ++y) inked = inked || dark(x, y);
+    gap = inked ? 0 : gap + 1;
+    run = inked ? run + 1 : (gap < bridge ? run + 1 : 0);
+    widest = std::max(widest, run);
+  }
+  return widest;
+}
+
+// Tension (negative strain and stress): VTK's own strain ticks ran into each other and the
+// legend sat on the curve; the axes must fit the data as in compression.
+TEST(RenderRun, TensionChartHasSaneAxes) {
+  SyntheticRun tension = reference_run();
+  tension.tension = true;
+  for (int width : {kReferenceWidth, 900}) {
+    RenderOptions options;
+    options.width = width;
+    const fs::path dir = rendered("tension", tension, options);
+    expect_sane_axes(dir, width);
+    const fs::path png = dir / "images" / "stress_strain.png";
+    const auto [inked, colours] = ink(png);
+    EXPECT_GT(inked, 0.01);
+    EXPECT_LT(inked, 0.5);
+    EXPECT_GT(colours, 20u);
+    // The curve fills the plot: most of the width (strain from 0 to its last value) and, from 0
+    // to the peak, more than half the height.
+    const auto [wide, tall] = curve_span(png);
+    EXPECT_GT(wide, 0.7) << width;
+    EXPECT_GT(tall, 0.5) << width;
+    // No label longer than "-0.0025" (7 glyphs) plus one: labels that touch run far wider.
+    const int font = std::max(9, width * 24 / 1000) * 85 / 100;
+    EXPECT_LT(widest_label_run(png, font), 8 * 0.6 * font) << width;
+  }
+  const fs::path compression = rendered("compression_axes", reference_run());
+  expect_sane_axes(compression, kReferenceWidth);
+}
+
 TEST(RenderRun, TractionCaseChartsBrokenBonds) {
   SyntheticRun traction = reference_run();
   traction.axial = false;
@@ -144,6 +273,23 @@ TEST(RenderRun, RunWithoutFlawsOrCaseName) {
   bare.case_name.clear();
   const fs::path dir = rendered("bare", bare);
   EXPECT_TRUE(fs::exists(dir / "images" / "damage_final.png"));
+}
+
+// A case whose output.fields leave out a field: the figures of the others are drawn, that
+// one's is skipped (the run used to end with exit 2 and one image).
+TEST(RenderRun, FieldsTheRunLacksAreSkipped) {
+  SyntheticRun no_sed = reference_run();
+  no_sed.sed = false;
+  RenderOptions options;
+  options.deformed = true;
+  options.every_frame = true;
+  const fs::path dir = rendered("no_sed", no_sed, options);
+  for (const char* f : {"damage_final.png", "stress_strain.png", "deformed_final.png", "damage_000100.png"})
+    EXPECT_TRUE(fs::exists(dir / "images" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "images" / "sed_final.png"));
+  EXPECT_LT(image_difference(dir / "images" / "damage_final.png",
+                             reference_png("damage_final_theta60.png")),
+            kMaxDifference);
 }
 
 TEST(RenderRun, MissingFilesAreNamed) {
