@@ -9,7 +9,9 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDelaunay2D.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
@@ -37,25 +39,91 @@ using Ptr = vtkSmartPointer<T>;
 
 constexpr int kSpecimen = 1;  // region id of specimen points (docs/run-folder.md)
 
-// Squares of side dx centred on the (displaced) points, split into the coloured specimen and
+// One tile per point (or several making up its tile), split into the coloured specimen and
 // the grey boundary layers; bounds covers both.
-struct Squares {
+struct Tiles {
   Ptr<vtkPolyData> specimen = Ptr<vtkPolyData>::New();
   Ptr<vtkPolyData> layers = Ptr<vtkPolyData>::New();
   std::array<double, 4> bounds{std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
                                std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
 };
 
-Squares build_squares(const FieldImage& image) {
+// True when every point lies on the dx lattice through the first one (the grid kinds of
+// docs/run-folder.md); element centroids of a "mesh" run do not.
+bool on_lattice(vtkUnstructuredGrid* frame, double dx) {
+  const vtkIdType n = frame->GetNumberOfPoints();
+  if (n == 0) return true;
+  double o[3];
+  frame->GetPoint(0, o);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    frame->GetPoint(i, p);
+    for (int k = 0; k < 2; ++k) {
+      const double cells = (p[k] - o[k]) / dx;
+      if (std::fabs(cells - std::round(cells)) > 1e-3) return false;
+    }
+  }
+  return true;
+}
+
+// The tile of each point as polygons (x, y pairs) in reference coordinates. Lattice points: a
+// dx x dx square. Scattered points (mesh runs, whose points have unequal areas): the median
+// dual of their Delaunay triangulation, each triangle split into three quads (vertex, edge
+// midpoint, centroid, edge midpoint), one per vertex, so the tiles cover the specimen without
+// holes. Triangles with a circumradius above kAlpha dx span a hole or notch, not material,
+// and are dropped; a point left in no triangle gets a square.
+constexpr double kAlpha = 1.5;
+using Polygon = std::vector<std::array<double, 2>>;
+
+std::vector<std::vector<Polygon>> tile_polygons(vtkUnstructuredGrid* frame, double dx) {
+  const vtkIdType n = frame->GetNumberOfPoints();
+  std::vector<std::vector<Polygon>> tiles(static_cast<size_t>(n));
+  auto point = [&](vtkIdType i) {
+    double p[3];
+    frame->GetPoint(i, p);
+    return std::array<double, 2>{p[0], p[1]};
+  };
+  if (!on_lattice(frame, dx)) {
+    auto cloud = Ptr<vtkPolyData>::New();
+    cloud->SetPoints(frame->GetPoints());
+    auto delaunay = Ptr<vtkDelaunay2D>::New();
+    delaunay->SetInputData(cloud);
+    delaunay->SetAlpha(kAlpha * dx);
+    delaunay->Update();
+    vtkCellArray* tris = delaunay->GetOutput()->GetPolys();
+    auto ids = Ptr<vtkIdList>::New();
+    for (tris->InitTraversal(); tris->GetNextCell(ids);) {
+      if (ids->GetNumberOfIds() != 3) continue;
+      const vtkIdType v[3] = {ids->GetId(0), ids->GetId(1), ids->GetId(2)};
+      std::array<double, 2> q[3] = {point(v[0]), point(v[1]), point(v[2])};
+      const std::array<double, 2> g{(q[0][0] + q[1][0] + q[2][0]) / 3, (q[0][1] + q[1][1] + q[2][1]) / 3};
+      auto mid = [&](int a, int b) {
+        return std::array<double, 2>{0.5 * (q[a][0] + q[b][0]), 0.5 * (q[a][1] + q[b][1])};
+      };
+      for (int k = 0; k < 3; ++k)
+        tiles[static_cast<size_t>(v[k])].push_back({q[k], mid(k, (k + 1) % 3), g, mid(k, (k + 2) % 3)});
+    }
+  }
+  for (vtkIdType i = 0; i < n; ++i) {
+    auto& t = tiles[static_cast<size_t>(i)];
+    if (!t.empty()) continue;
+    const auto [x, y] = point(i);
+    const double h = 0.5 * dx;
+    t.push_back({{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x - h, y + h}});
+  }
+  return tiles;
+}
+
+Tiles build_tiles(const FieldImage& image) {
   vtkUnstructuredGrid* frame = image.frame;
-  const double h = 0.5 * image.square_scale * field_number(frame, "dx");
+  const std::vector<std::vector<Polygon>> polygons = tile_polygons(frame, field_number(frame, "dx"));
   vtkDataArray* region = frame->GetPointData()->GetArray("region");
   vtkDataArray* disp = nullptr;
   if (image.displacement_factor != 0.0) {
     disp = frame->GetPointData()->GetArray("displacement");
     if (!disp) throw std::runtime_error("frame lacks point array 'displacement'");
   }
-  Squares sq;
+  Tiles tl;
   auto spec_pts = Ptr<vtkPoints>::New();
   auto spec_cells = Ptr<vtkCellArray>::New();
   auto layer_pts = Ptr<vtkPoints>::New();
@@ -66,29 +134,34 @@ Squares build_squares(const FieldImage& image) {
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     frame->GetPoint(i, p);
+    // Each tile moves rigidly with its point and is scaled about it by square_scale.
+    double shift[2] = {0.0, 0.0};
     if (disp) {
-      p[0] += image.displacement_factor * disp->GetComponent(i, 0);
-      p[1] += image.displacement_factor * disp->GetComponent(i, 1);
+      shift[0] = image.displacement_factor * disp->GetComponent(i, 0);
+      shift[1] = image.displacement_factor * disp->GetComponent(i, 1);
     }
     const bool in_specimen = !region || static_cast<int>(region->GetComponent(i, 0)) == kSpecimen;
     vtkPoints* pts = in_specimen ? spec_pts.Get() : layer_pts.Get();
-    const vtkIdType first = pts->GetNumberOfPoints();
-    pts->InsertNextPoint(p[0] - h, p[1] - h, 0.0);
-    pts->InsertNextPoint(p[0] + h, p[1] - h, 0.0);
-    pts->InsertNextPoint(p[0] + h, p[1] + h, 0.0);
-    pts->InsertNextPoint(p[0] - h, p[1] + h, 0.0);
-    const vtkIdType quad[4] = {first, first + 1, first + 2, first + 3};
-    (in_specimen ? spec_cells.Get() : layer_cells.Get())->InsertNextCell(4, quad);
-    if (in_specimen) scalars->InsertNextValue(image.values[static_cast<size_t>(i)]);
-    sq.bounds = {std::min(sq.bounds[0], p[0] - h), std::max(sq.bounds[1], p[0] + h),
-                 std::min(sq.bounds[2], p[1] - h), std::max(sq.bounds[3], p[1] + h)};
+    for (const Polygon& poly : polygons[static_cast<size_t>(i)]) {
+      std::vector<vtkIdType> corner;
+      for (const auto& v : poly) {
+        const double x = p[0] + shift[0] + image.square_scale * (v[0] - p[0]);
+        const double y = p[1] + shift[1] + image.square_scale * (v[1] - p[1]);
+        corner.push_back(pts->InsertNextPoint(x, y, 0.0));
+        tl.bounds = {std::min(tl.bounds[0], x), std::max(tl.bounds[1], x), std::min(tl.bounds[2], y),
+                     std::max(tl.bounds[3], y)};
+      }
+      (in_specimen ? spec_cells.Get() : layer_cells.Get())
+          ->InsertNextCell(static_cast<vtkIdType>(corner.size()), corner.data());
+      if (in_specimen) scalars->InsertNextValue(image.values[static_cast<size_t>(i)]);
+    }
   }
-  sq.specimen->SetPoints(spec_pts);
-  sq.specimen->SetPolys(spec_cells);
-  sq.specimen->GetCellData()->SetScalars(scalars);
-  sq.layers->SetPoints(layer_pts);
-  sq.layers->SetPolys(layer_cells);
-  return sq;
+  tl.specimen->SetPoints(spec_pts);
+  tl.specimen->SetPolys(spec_cells);
+  tl.specimen->GetCellData()->SetScalars(scalars);
+  tl.layers->SetPoints(layer_pts);
+  tl.layers->SetPolys(layer_cells);
+  return tl;
 }
 
 // The largest 1, 2 or 5 x 10^k mm not above `limit_mm`.
@@ -146,7 +219,7 @@ std::vector<double> point_values(vtkUnstructuredGrid* frame, const char* name) {
 void write_field_png(const FieldImage& image, int width, const std::filesystem::path& png) {
   if (static_cast<vtkIdType>(image.values.size()) != image.frame->GetNumberOfPoints())
     throw std::runtime_error("field values do not match the frame's points");
-  const Squares sq = build_squares(image);
+  const Tiles sq = build_tiles(image);
 
   // Layout in pixels, every size a fixed fraction of the width so renders are reproducible.
   const int W = width;
@@ -205,7 +278,7 @@ void write_field_png(const FieldImage& image, int width, const std::filesystem::
     flaws->GetProperty()->SetColor(0.9, 0.1, 0.1);  // red: absent from both colour maps
     flaws->GetProperty()->SetLineWidth(std::max(1.5f, W / 300.0f));
     flaws->GetProperty()->LightingOff();
-    flaws->SetPosition(0.0, 0.0, margin);  // in front of the squares (camera looks down -z)
+    flaws->SetPosition(0.0, 0.0, margin);  // in front of the tiles (camera looks down -z)
     plot->AddActor(flaws);
   }
 

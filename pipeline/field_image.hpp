@@ -1,5 +1,6 @@
-// One point field of a frame drawn as a figure: each point a dx x dx square coloured through a
-// lookup table, boundary layers in grey, flaw outlines, colour bar, scale bar in mm and a title.
+// One point field of a frame drawn as a figure: each point a tile coloured through a lookup
+// table (a dx x dx square on a lattice; scattered mesh points: their share of a Delaunay
+// triangulation), boundary layers in grey, flaw outlines, colour bar, scale bar in mm, title.
 #pragma once
 
 #include <vtkLookupTable.h>
@@ -22,8 +23,8 @@ struct FieldImage {
   std::string bar_title;            // above the colour bar; may hold '\n'
   std::string title;                // two lines: the case, then what is shown
   vtkPolyData* flaws = nullptr;     // optional outlines (m)
-  double displacement_factor = 0.0; // squares drawn at x + factor * displacement
-  double square_scale = 1.0;        // side of the squares in dx
+  double displacement_factor = 0.0; // tiles drawn at x + factor * displacement
+  double square_scale = 1.0;        // tiles scaled about their point by this
 };
 
 // Writes the figure, `width` pixels wide; the height follows the specimen's aspect.

@@ -107,7 +107,7 @@ void write_deformed(vtkUnstructuredGrid* frame, const std::string& name, double 
       frame, fmt::format("{}\ndamage, displacements x{:g}, at {}", name, factor, load_text(frame)));
   image.displacement_factor = factor;  // flaws stay undrawn: they are reference outlines
   // Magnified, neighbours drift apart by about factor x (mean strain) x dx, the mean strain
-  // being of the order max|u| / (size / 2); squares grown by that much keep intact material
+  // being of the order max|u| / (size / 2); tiles grown by that much keep intact material
   // closed while wider openings (cracks) still show.
   image.square_scale = 1.0 + 2.0 * factor * e.max_displacement / e.size;
   write_field_png(image, width, png);

@@ -13,11 +13,13 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -55,6 +57,47 @@ Ptr<vtkDoubleArray> point_array(const char* name, int components, vtkIdType n) {
   return a;
 }
 
+struct SitePoint {
+  double x, y;
+  int region;
+};
+
+// A pseudo-random number in [-0.5, 0.5) fixed by (i, j).
+double jitter(int i, int j) {
+  const double v = std::sin(12.9898 * i + 78.233 * j) * 43758.5453;
+  return v - std::floor(v) - 0.5;
+}
+
+// Lattice points with kLayerRows rows of boundary layer below and above, or (run.mesh) the
+// centroids of the triangles of a jittered square grid of nodes 1.4 dx apart, each square
+// split into two, inside a disc of diameter nx dx.
+std::vector<SitePoint> site_points(const SyntheticRun& run) {
+  std::vector<SitePoint> pts;
+  if (!run.mesh) {
+    for (int j = -kLayerRows; j < run.ny + kLayerRows; ++j)
+      for (int i = 0; i < run.nx; ++i) {
+        const bool specimen = j >= 0 && j < run.ny;
+        pts.push_back({(i + 0.5) * kDx, (j + 0.5) * kDx, specimen ? 1 : (j < 0 ? 3 : 2)});
+      }
+    return pts;
+  }
+  const double h = 1.4 * kDx, cx = 0.5 * run.nx * kDx, cy = 0.5 * run.ny * kDx;
+  const double r = 0.5 * run.nx * kDx;
+  auto node = [&](int i, int j) {
+    return std::array<double, 2>{i * h + 0.35 * h * jitter(i, j), j * h + 0.35 * h * jitter(j, i + 7)};
+  };
+  const int cells = static_cast<int>(std::ceil(std::max(run.nx, run.ny) * kDx / h)) + 1;
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i) {
+      const auto a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
+      for (const auto& [p, q, s] : {std::array{a, b, c}, std::array{a, c, d}}) {
+        const double x = (p[0] + q[0] + s[0]) / 3, y = (p[1] + q[1] + s[1]) / 3;
+        if (std::hypot(x - cx, y - cy) < r) pts.push_back({x, y, 1});
+      }
+    }
+  return pts;
+}
+
 // Frame `k` of `count`: the band reaches a fraction k/(count-1) of the plate from the flaw.
 Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
   const double cx = 0.5 * run.nx * kDx, cy = 0.5 * run.ny * kDx;
@@ -64,8 +107,8 @@ Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
                        std::hypot(cx, cy);
   const double strain = (run.tension ? -1.0 : 1.0) * kStrainRate * step;
 
-  const int rows = run.ny + 2 * kLayerRows;
-  const vtkIdType n = static_cast<vtkIdType>(run.nx) * rows;
+  const std::vector<SitePoint> sites = site_points(run);
+  const auto n = static_cast<vtkIdType>(sites.size());
   auto points = Ptr<vtkPoints>::New();
   points->SetDataTypeToDouble();
   auto cells = Ptr<vtkCellArray>::New();
@@ -74,23 +117,19 @@ Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
   auto sed = point_array("strain_energy_density", 1, n);
   auto region = Ptr<vtkIntArray>::New();
   region->SetName("region");
-  vtkIdType id = 0;
-  for (int j = -kLayerRows; j < run.ny + kLayerRows; ++j) {
-    for (int i = 0; i < run.nx; ++i, ++id) {
-      const double x = (i + 0.5) * kDx, y = (j + 0.5) * kDx;
-      points->InsertNextPoint(x, y, 0.0);
-      cells->InsertNextCell(1, &id);
-      const double along = (x - cx) * ex + (y - cy) * ey;
-      const double across = std::fabs(-(x - cx) * ey + (y - cy) * ex);
-      const bool specimen = j >= 0 && j < run.ny;
-      const bool cracked = specimen && across <= kBandHalfWidth && std::fabs(along) <= reach;
-      region->InsertNextValue(specimen ? 1 : (j < 0 ? 3 : 2));
-      damage->SetValue(id, cracked ? 1.0 : 0.0);
-      // Uniaxial compression with Poisson expansion (nu = 0.25), centred on the plate.
-      u->SetTuple3(id, 0.25 * strain * (x - cx), -strain * (y - cy), 0.0);
-      // Energy concentrated around the band, spanning several decades.
-      sed->SetValue(id, 1e5 * std::fabs(strain) / kPeakStrain * std::exp(-across / 4e-3) + 1.0);
-    }
+  for (vtkIdType id = 0; id < n; ++id) {
+    const auto [x, y, reg] = sites[static_cast<size_t>(id)];
+    points->InsertNextPoint(x, y, 0.0);
+    cells->InsertNextCell(1, &id);
+    const double along = (x - cx) * ex + (y - cy) * ey;
+    const double across = std::fabs(-(x - cx) * ey + (y - cy) * ex);
+    const bool cracked = reg == 1 && across <= kBandHalfWidth && std::fabs(along) <= reach;
+    region->InsertNextValue(reg);
+    damage->SetValue(id, cracked ? 1.0 : 0.0);
+    // Uniaxial compression with Poisson expansion (nu = 0.25), centred on the plate.
+    u->SetTuple3(id, 0.25 * strain * (x - cx), -strain * (y - cy), 0.0);
+    // Energy concentrated around the band, spanning several decades.
+    sed->SetValue(id, 1e5 * std::fabs(strain) / kPeakStrain * std::exp(-across / 4e-3) + 1.0);
   }
   auto grid = Ptr<vtkUnstructuredGrid>::New();
   grid->SetPoints(points);

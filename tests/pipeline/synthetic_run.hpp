@@ -1,6 +1,7 @@
 // A small synthetic run folder in the docs/run-folder.md format, for the pipeline tests: a plate
-// of nx x ny points (dx = 1 mm) between grey boundary layers, a straight flaw at its centre, and
-// damage 1 in a band along the flaw's direction, growing over the frames.
+// of nx x ny points (dx = 1 mm) between grey boundary layers (or a disc of scattered points), a
+// straight flaw at its centre, and damage 1 in a band along the flaw's direction, growing over
+// the frames.
 #pragma once
 
 #include <filesystem>
@@ -16,7 +17,10 @@ struct SyntheticRun {
   bool axial = true;             // false: traction case, axial stress zero throughout
   bool flaw_file = true;         // write flaws.vtp
   bool tension = false;          // axial strain and stress negative (docs/run-folder.md signs)
-  bool sed = true;               // strain_energy_density in the frames (output.fields)
+  bool sed = true;
+  // Points scattered as the centroids of a jittered triangulation of a disc (no boundary
+  // layers), with unequal areas, as a "mesh" run's (grid.kind = "mesh"); else the lattice.
+  bool mesh = false;               // strain_energy_density in the frames (output.fields)
   int frames = 3;
 };
 

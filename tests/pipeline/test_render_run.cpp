@@ -267,6 +267,51 @@ TEST(RenderRun, EveryFrameAndDeformedFigures) {
             10 * kMaxDifference);
 }
 
+// White pixels inside the specimen, row by row between its first and last inked pixel (2 px
+// trimmed at each end for antialiasing), over the middle half of the image's height and left
+// of the colour bar strip: holes between point tiles.
+int interior_background_pixels(const fs::path& png) {
+  auto img = read_png(png);
+  int d[3];
+  img->GetDimensions(d);
+  const auto* p = static_cast<const unsigned char*>(img->GetScalarPointer());
+  const int c = img->GetNumberOfScalarComponents();
+  auto white = [&](int x, int y) {
+    const unsigned char* q = p + (static_cast<ptrdiff_t>(y) * d[0] + x) * c;
+    return q[0] > 250 && q[1] > 250 && q[2] > 250;
+  };
+  const int columns = d[0] * 74 / 100;  // the plot is 75 % of the width (field_image.cpp)
+  int holes = 0;
+  for (int y = d[1] / 4; y < 3 * d[1] / 4; ++y) {
+    int first = -1, last = -1;
+    for (int x = 0; x < columns; ++x)
+      if (!white(x, y)) {
+        if (first < 0) first = x;
+        last = x;
+      }
+    for (int x = first + 2; first >= 0 && x < last - 2; ++x) holes += white(x, y);
+  }
+  return holes;
+}
+
+// Mesh runs' points have unequal areas: squares one dx wide left white holes between them.
+TEST(RenderRun, MeshPointsLeaveNoHoles) {
+  SyntheticRun mesh = reference_run();
+  mesh.mesh = true;
+  mesh.ny = mesh.nx;
+  RenderOptions options;
+  options.deformed = true;
+  options.width = 600;
+  const fs::path dir = rendered("mesh", mesh, options);
+  for (const char* f : {"damage_final.png", "sed_final.png"}) {
+    const fs::path png = dir / "images" / f;
+    EXPECT_EQ(interior_background_pixels(png), 0) << f;
+    EXPECT_GT(ink(png).first, 0.3) << f;  // the disc is drawn at all
+  }
+  // Compressed 0.3 % and magnified to 5 % of the size, the deformed disc stays closed too.
+  EXPECT_EQ(interior_background_pixels(dir / "images" / "deformed_final.png"), 0);
+}
+
 TEST(RenderRun, RunWithoutFlawsOrCaseName) {
   SyntheticRun bare = reference_run();
   bare.flaw_file = false;
