@@ -6,11 +6,11 @@
 Each view opens RUNDIR/series.pvd (absolute path), goes to the last time step and draws every
 point as a square one grid spacing wide (the frame's `dx` field), so the specimen reads as a
 continuous body: damage (fixed 0..1 colour map), sed (strain_energy_density, log colour scale) and
-deformed (displacement magnified, coloured by damage). Everything the picture needs lives in the
+deformed (displacement magnified with a bound, DEFORM_SCRIPT; coloured by damage). Everything the picture needs lives in the
 pipeline, so a saved .pvsm reproduces it in the GUI, also against another run folder.
 """
 import argparse
-import math
+import builtins
 import os
 import sys
 
@@ -107,13 +107,15 @@ def frame_camera(view, *sources):
     for s in sources:
         s.UpdatePipeline(pv.GetTimeKeeper().Time)
         boxes.append(s.GetDataInformation().GetBounds())
-    b = [min(box[0] for box in boxes), max(box[1] for box in boxes),
-         min(box[2] for box in boxes), max(box[3] for box in boxes)]
+    # builtins: pvbatch runs a Programmable Filter's script in __main__, whose numpy_interface
+    # import then shadows min and max there.
+    b = [builtins.min(box[0] for box in boxes), builtins.max(box[1] for box in boxes),
+         builtins.min(box[2] for box in boxes), builtins.max(box[3] for box in boxes)]
     width, height = b[1] - b[0], b[3] - b[2]
     aspect = IMAGE_SIZE[0] / IMAGE_SIZE[1]
     # Parallel scale = half the visible height; the body fills at most 85 % of the height and
     # 70 % of the width, centred at 42 % of the width.
-    scale = max(height / (2 * 0.85), width / (2 * 0.7 * aspect))
+    scale = builtins.max(height / (2 * 0.85), width / (2 * 0.7 * aspect))
     cx = 0.5 * (b[0] + b[1]) + (0.5 - 0.42) * 2 * scale * aspect
     cy = 0.5 * (b[2] + b[3])
     view.CameraPosition = [cx, cy, 1.0]
@@ -152,26 +154,41 @@ def sed_view(run_dir):
     return view
 
 
-def magnification(reader):
-    """A round factor (1, 2 or 5 x 10^k) that makes the largest displacement about 10 % of the
-    specimen's size: visible, yet the shape stays recognisable."""
-    reader.UpdatePipeline(reader.TimestepValues[-1])
-    b = reader.GetDataInformation().GetBounds()
-    size = math.hypot(b[1] - b[0], b[3] - b[2])
-    umax = reader.PointData["displacement"].GetRange(-1)[1]
-    if umax <= 0.0 or size <= 0.0:
-        return 1.0
-    raw = 0.1 * size / umax
-    k = math.floor(math.log10(raw))
-    return max(m * 10.0 ** k for m in (1, 2, 5) if m * 10.0 ** k <= raw)
+# Programmable Filter script: the displacement to draw, `shown_displacement`, at every time step
+# of any run. Magnified by a round factor (1, 2 or 5 x 10^k) that makes the median |u| 5 % of
+# the specimen's size, and each point's capped at 15 % of the size: past the peak, wedges and
+# single points that broke loose move far more than the body, and a factor from the largest
+# |u| (or a fixed one) either flattened the body's deformation to nothing or sent the pieces
+# across the picture, which then shrank the specimen to a few percent of it.
+DEFORM_SCRIPT = """import numpy as np
+# Plain numpy arrays: the filter's namespace holds VTK's own max, min, ... (numpy_interface).
+u = np.asarray(inputs[0].PointData['displacement'])[:, :2]
+xy = np.asarray(inputs[0].Points)
+size = float(np.max(np.ptp(xy[:, :2], axis=0)))
+mag = np.hypot(u[:, 0], u[:, 1])
+typical = float(np.median(mag))
+factor = 1.0
+if typical > 0.0 and size > 0.0:
+    raw = 0.05 * size / typical
+    decade = 10.0 ** np.floor(np.log10(raw))
+    factor = decade * (5.0 if 5.0 * decade <= raw else 2.0 if 2.0 * decade <= raw else 1.0)
+shown = factor * mag
+scale = factor * np.minimum(1.0, 0.15 * size / np.maximum(shown, 1e-300))
+out = np.zeros((len(mag), 3))
+out[:, :2] = u * scale[:, None]
+output.PointData.append(out, 'shown_displacement')
+output.FieldData.append(np.array([factor]), 'warp_factor')
+"""
 
 
 def deformed_view(run_dir):
-    reader, cells = open_run(run_dir)
-    factor = magnification(reader)
-    warp = pv.WarpByVector(registrationName="deformed", Input=cells)
-    warp.Vectors = ["POINTS", "displacement"]
-    warp.ScaleFactor = factor
+    _, cells = open_run(run_dir)
+    shown = pv.ProgrammableFilter(registrationName="shown displacement", Input=cells)
+    shown.Script = DEFORM_SCRIPT
+    shown.CopyArrays = 1
+    warp = pv.WarpByVector(registrationName="deformed", Input=shown)
+    warp.Vectors = ["POINTS", "shown_displacement"]
+    warp.ScaleFactor = 1.0
     view = new_view()
     # The undeformed specimen's outline, for reference.
     outline = pv.Outline(registrationName="undeformed outline", Input=cells)
@@ -184,7 +201,8 @@ def deformed_view(run_dir):
     lut.RescaleTransferFunction(0.0, 1.0)
     pv.GetOpacityTransferFunction("damage").RescaleTransferFunction(0.0, 1.0)
     style_bar(lut, view, "damage", "%.1f")
-    caption(view, f"deformed shape, displacement x {factor:g}")
+    caption(view, "deformed shape: median displacement magnified to 5 % of the size\n"
+                  "(factor: field data warp_factor), pieces broken loose capped at 15 %")
     frame_camera(view, warp, outline)
     return view
 

@@ -31,8 +31,10 @@ add_test(NAME cli_openmp_passive_wait COMMAND bash -c
 # with Debian's pvbatch and render a non-blank picture. Fails (does not skip) when ParaView
 # cannot be set up; setting it up may apt-install `paraview` (root).
 set(pdp_paraview_run ${PROJECT_BINARY_DIR}/paraview-run)
+# The run goes past its peak (step ~2360 of 4000): wedges broken loose are what a deformed view
+# must survive (paraview/views.py DEFORM_SCRIPT).
 add_test(NAME paraview_run COMMAND bash -c
-  "sed -e s/ANGLE/45/g -e s/^steps.*/steps=1500/ -e s/^every.*/every=500/ ${PROJECT_SOURCE_DIR}/tests/data/tiny-flaw.toml > ${PROJECT_BINARY_DIR}/paraview-case.toml && $<TARGET_FILE:pdpipe> run ${PROJECT_BINARY_DIR}/paraview-case.toml -o ${pdp_paraview_run} --force --no-render --quiet")
+  "sed -e s/ANGLE/45/g -e s/^every.*/every=1000/ ${PROJECT_SOURCE_DIR}/tests/data/tiny-flaw.toml > ${PROJECT_BINARY_DIR}/paraview-case.toml && $<TARGET_FILE:pdpipe> run ${PROJECT_BINARY_DIR}/paraview-case.toml -o ${pdp_paraview_run} --force --no-render --quiet")
 set_tests_properties(paraview_run PROPERTIES FIXTURES_SETUP paraview_run TIMEOUT 120)
 add_test(NAME paraview_states COMMAND bash ${PROJECT_SOURCE_DIR}/paraview/tests/check_states.sh
   ${pdp_paraview_run} ${PROJECT_BINARY_DIR}/paraview-check)

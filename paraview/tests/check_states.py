@@ -7,6 +7,7 @@ OUTDIR/<state name>.png and check that the picture shows the specimen: mostly no
 pixels and many distinct colours. Exits non-zero naming every state that fails.
 """
 import argparse
+import builtins
 import os
 import sys
 
@@ -34,7 +35,8 @@ def image_problems(png, background):
     problems = []
     if [w, h] != views.IMAGE_SIZE:
         problems.append(f"size {w}x{h}, expected {views.IMAGE_SIZE}")
-    colours = len({tuple(c) for c in rgb[:: max(1, len(rgb) // 20000)]})
+    # builtins: a state's Programmable Filter runs in __main__ and shadows max there (views.py)
+    colours = len({tuple(c) for c in rgb[:: builtins.max(1, len(rgb) // 20000)]})
     if colours < MIN_COLOURS:
         problems.append(f"only {colours} distinct colours")
     bg = [round(255 * c) for c in background]
