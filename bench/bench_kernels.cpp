@@ -7,6 +7,7 @@
 #include "core/build_body.hpp"
 #include "materials/pmb.hpp"
 #include "materials/rock.hpp"
+#include "core/kind_names.hpp"
 #include "solvers/force_loop.hpp"
 #include "solvers/run.hpp"
 
@@ -18,10 +19,10 @@ Case plate(long points, int m, const std::string& model) {
   c.grid.dx = 1e-3;
   c.grid.m = m;
   c.specimen.width = c.specimen.height = std::round(std::sqrt(double(points))) * c.grid.dx;
-  c.material.model = model;
+  c.material.model = *enum_named<MaterialModel>(model);
   c.material.s0 = 1.0;
   c.material.ft = 1e9;
-  c.loading.kind = "traction";
+  c.loading.kind = LoadingKind::Traction;
   c.loading.sigma_x = 1e6;
   return c;
 }

@@ -84,8 +84,11 @@ Point2 sinusoid_point(const FlawSpec& f, double xp, int face) {
 }
 
 FlawShape make_flaw_shape(const FlawSpec& spec, const std::string& key_prefix) {
-  if (spec.kind == "straight") return straight(spec);
-  if (spec.kind == "sinusoid") return sinusoid(spec);
+  switch (spec.kind) {
+    case FlawKind::Straight: return straight(spec);
+    case FlawKind::Sinusoid: return sinusoid(spec);
+    case FlawKind::Polyline: break;
+  }
   return polyline(spec, key_prefix);
 }
 

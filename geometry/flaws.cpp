@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/kind_names.hpp"
 #include "geometry/flaw_index.hpp"
 
 namespace pdp::geometry {
@@ -26,18 +27,14 @@ std::string key_of(std::size_t i, const std::string& field) {
 
 // The key a placement error names: a polyline is placed by its points, the others by centre.
 std::string place_key(std::size_t i, const FlawSpec& f) {
-  return key_of(i, f.kind == "polyline" ? "points" : "center");
+  return key_of(i, f.kind == FlawKind::Polyline ? "points" : "center");
 }
 
 void check_numbers(std::size_t i, const FlawSpec& f) {
-  if (f.kind != "straight" && f.kind != "sinusoid" && f.kind != "polyline")
-    throw CaseError(key_of(i, "kind"),
-                    fmt::format("unknown flaw kind \"{}\": use straight, sinusoid or polyline",
-                                f.kind));
   if (!(f.width >= 0) || !std::isfinite(f.width))
     throw CaseError(key_of(i, "width"),
                     fmt::format("width must be >= 0 m (0 = a cut), got {}", f.width));
-  if (f.kind == "polyline") {
+  if (f.kind == FlawKind::Polyline) {
     if (f.points.size() < 2)
       throw CaseError(key_of(i, "points"), "a polyline flaw needs at least two points [[x,y],...]");
     for (std::size_t k = 0; k + 1 < f.points.size(); ++k)
@@ -81,9 +78,9 @@ bool inside_region(const FlawShape& s, const Point2& p) {
 }
 
 std::string describe(std::size_t i, const FlawSpec& f) {
-  if (f.kind == "polyline") return fmt::format("flaw {} (polyline of {} points)", i, f.points.size());
+  if (f.kind == FlawKind::Polyline) return fmt::format("flaw {} (polyline of {} points)", i, f.points.size());
   return fmt::format("flaw {} ({}, centre ({:g}, {:g}) m, length {:g} m, angle {:g} deg)", i,
-                     f.kind, f.center[0], f.center[1], f.length, f.angle_deg);
+                     name_of(f.kind), f.center[0], f.center[1], f.length, f.angle_deg);
 }
 
 void check_inside(std::size_t i, const FlawSpec& f, const FlawShape& s, const Specimen& sp) {

@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "core/build_body.hpp"
+#include "core/kind_names.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp::app {
@@ -26,9 +27,9 @@ int bench_command(const BenchArgs& args) {
   c.material.s0 = 1.0;
   c.material.ft = 1e9;
   c.material.fc = 1e10;
-  c.loading.kind = "traction";
+  c.loading.kind = LoadingKind::Traction;
   c.loading.sigma_x = 1e6;
-  c.solver.kind = "adr";
+  c.solver.kind = SolverKind::Adr;
   c.solver.steps = args.steps;
   const auto geo = case_geometry(c);
   Simulation sim(c, build_body(c, geo.specimen, geo.flaws));
@@ -40,7 +41,7 @@ int bench_command(const BenchArgs& args) {
   nlohmann::ordered_json j;
   j["points"] = sim.body().points();
   j["m"] = args.m;
-  j["model"] = args.model;
+  j["model"] = name_of(args.model);
   j["bonds"] = bonds;
   j["steps"] = args.steps;
   j["threads"] = omp_get_max_threads();

@@ -14,8 +14,9 @@ namespace pdp::app {
 struct RunArgs {
   std::string case_file;  // empty: the built-in default case
   std::filesystem::path out;
+  std::vector<std::string> sets;  // --set KEY=VALUE overrides
   int threads = 0;
-  bool quiet = false, force = false, resume = false, render = true;
+  bool quiet = false, force = false, resume = false, render = true, use_default = false;
 };
 int run_command(const RunArgs& args);
 
@@ -45,7 +46,7 @@ int study_command(const StudyArgs& args);
 struct BenchArgs {
   long points = 250000;
   int m = 4, steps = 100, threads = 0;
-  std::string model = "pmb";  // bond law: "pmb" or "rock" (elastic range: full arithmetic)
+  MaterialModel model = MaterialModel::Pmb;  // rock: the elastic range, full arithmetic
 };
 int bench_command(const BenchArgs& args);
 

@@ -1,12 +1,14 @@
 // pdpipe: bond-based peridynamics for rock-like materials, from case file to images.
 #include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
 #include <unistd.h>
 
 #include "app/commands.hpp"
+#include "io/case_schema.hpp"
 #include "pipeline/image_diff.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/x_server.hpp"
@@ -42,13 +44,22 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "Replace an existing run folder");
   run_cmd->add_flag("--resume", run.resume, "Continue a stopped run from its checkpoint (CASE is the run folder)");
   run_cmd->add_flag("!--no-render", run.render, "Skip the images at the end");
+  run_cmd->add_option("--set", run.sets, "Override a key of the case, e.g. --set grid.dx=1e-3 (repeatable; validated like the file)")->allow_extra_args(false);
+  run_cmd->add_flag("--default", run.use_default, "Run the built-in default case (as with no CASE)");
+
+  bool keys_markdown = false;
+  auto* keys_cmd = app.add_subcommand("keys", "List every case-file key: unit, default, allowed values, meaning");
+  keys_cmd->add_flag("--markdown", keys_markdown, "The table of cases/README.md (between its key-table markers)");
 
   BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "Time the force loop and update on a synthetic elastic plate");
   bench_cmd->add_option("--points", bench.points, "Number of points")->check(CLI::Range(100L, 100000000L));
   bench_cmd->add_option("--m", bench.m, "Horizon in grid spacings")->check(CLI::Range(1, 10));
   bench_cmd->add_option("--steps", bench.steps, "Steps to time")->check(CLI::Range(1, 1000000));
-  bench_cmd->add_option("--model", bench.model, "Bond law")->check(CLI::IsMember({"pmb", "rock"}));
+  std::map<std::string, pdp::MaterialModel> models;
+  for (const auto& name : pdp::names_of<pdp::MaterialModel>())
+    models[name] = *pdp::enum_named<pdp::MaterialModel>(name);
+  bench_cmd->add_option("--model", bench.model, "Bond law")->transform(CLI::CheckedTransformer(models));
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
 
   GeometryArgs geo;
@@ -104,6 +115,10 @@ int main(int argc, char** argv) {
   if (threads > 0) omp_set_num_threads(threads);
   try {
     if (*run_cmd) return run_command(run);
+    if (*keys_cmd) {
+      std::cout << (keys_markdown ? pdp::keys_markdown() : pdp::keys_text());
+      return 0;
+    }
     if (*bench_cmd) return bench_command(bench);
     if (*geo_cmd) return geometry_command(geo);
     if (*law_cmd) return bondlaw_command(law);

@@ -75,10 +75,14 @@ int run_command(const RunArgs& args) {
   fs::path dir;
   if (args.resume) {
     if (args.case_file.empty()) throw std::runtime_error("--resume needs the run folder: pdpipe run --resume DIR");
+    if (!args.sets.empty())
+      throw std::runtime_error("--set does not combine with --resume: a run continues the case of its case.toml");
     dir = args.case_file;
     kase = load_case(dir / "case.toml");
   } else {
-    kase = args.case_file.empty() ? default_case() : load_case(args.case_file);
+    if (args.use_default && !args.case_file.empty())
+      throw std::runtime_error("--default runs the built-in case: give it no CASE file");
+    kase = args.case_file.empty() ? default_case(args.sets) : load_case(args.case_file, args.sets);
     dir = args.out.empty() ? fs::path("runs") / kase.name : args.out;
     if (fs::exists(dir) && !fs::is_empty(dir)) {
       if (!args.force)
@@ -103,7 +107,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const int threads = omp_get_max_threads();
 
   auto [geo, body] = build_case_body(kase);
-  if (kase.solver.kind == "explicit" && kase.solver.dt == 0.0)
+  if (kase.solver.kind == SolverKind::Explicit && kase.solver.dt == 0.0)
     kase.solver.dt = 0.8 * ExplicitIntegrator::stable_dt(body, kase.material.density);
   const std::int64_t points = body.points(), bonds = body.bonds(), prebroken = body.prebroken;
 
@@ -133,12 +137,12 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   double output_s = 0;
   auto write_output = [&](const StepRecord& rec) {
     const auto t0 = clock::now();
-    const auto obs = sim->observe(out.has("damage"), out.has("bond_damage"),
-                                  out.has("strain_energy_density"));
+    const auto obs = sim->observe(out.has(OutputField::Damage), out.has(OutputField::BondDamage),
+                                  out.has(OutputField::StrainEnergyDensity));
     const FrameInfo info{rec.step, rec.time, rec.axial_stress * 1e-6, rec.axial_strain, kase.name,
-                         kase.solver.kind == "explicit" ? "s" : "step"};
+                         kase.solver.kind == SolverKind::Explicit ? "s" : "step"};
     write_frame(dir / frame_name(rec.step), sim->body(), sim->fields(), obs,
-                FrameContent{out.has("displacement"), false}, info);
+                FrameContent{out.has(OutputField::Displacement), false}, info);
     series.add(rec.time, frame_name(rec.step));
     write_file_atomic(dir / "response.csv", response_csv(rows));
     output_s += seconds_since(t0);
@@ -196,7 +200,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["horizon_m"] = kase.horizon();
   j["stable_dt_s"] = sim->explicit_stable_dt();
   j["dt"] = kase.solver.dt;
-  j["dt_unit"] = kase.solver.kind == "explicit" ? "s" : "pseudo step (ADR)";
+  j["dt_unit"] = kase.solver.kind == SolverKind::Explicit ? "s" : "pseudo step (ADR)";
   j["peak_stress_MPa"] = peak.stress_MPa;
   j["peak_strain"] = peak.strain;
   j["peak_step"] = peak.step;

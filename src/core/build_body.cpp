@@ -28,7 +28,7 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
   const auto bb = specimen.bbox();
   const int cols = std::max(1, int(std::lround((bb[1] - bb[0]) / dx)));
   const int rows = std::max(1, int(std::lround((bb[3] - bb[2]) / dx)));
-  const int layers = kase.loading.kind == "displacement" ? kase.loading.layers : 0;
+  const int layers = kase.loading.kind == LoadingKind::Displacement ? kase.loading.layers : 0;
   Lattice& L = body.lattice;
   L.pad = body.stencil.reach;
   L.nx = cols + 2 * L.pad;
@@ -195,7 +195,7 @@ Body build_body(const Case& kase, const geometry::Specimen& specimen,
                 const geometry::Flaws& flaws) {
   Body body;
   set_constants(body, kase);
-  if (kase.grid.kind == "mesh")
+  if (kase.grid.kind == GridKind::Mesh)
     build_mesh(body, kase, specimen, flaws);
   else
     build_uniform(body, kase, specimen, flaws);

@@ -1,14 +1,40 @@
 // The resolved description of one simulation: every value a case file can set, with its
-// default already filled in. Loading and validation live in io/case_toml.*; nothing here
-// parses or checks, so the solver and geometry can use this without TOML.
+// default already filled in. The keys, their names, units, ranges and the names of the kinds
+// live in io/case_schema.* (the one table); loading and validation in io/case_toml.*; nothing
+// here parses or checks, so the solver and geometry can use this without TOML.
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 namespace pdp {
+
+// The kinds a case chooses between; their case-file names are in io/case_schema.cpp only.
+enum class GridKind { Uniform, Mesh };            // cell centres (stencil) or gmsh centroids
+enum class MaterialModel { Pmb, Rock };           // Eq. 7 or Eqs. 9-19
+enum class History { Irreversible, Elastic };     // rock law's damage memory
+enum class LoadingKind { Displacement, Traction };  // boundary layers or edge tractions
+enum class Lateral { Free, Fixed };               // layer x displacement
+enum class SolverKind { Adr, Explicit };
+enum class FlawKind { Straight, Sinusoid, Polyline };
+enum class OutputField { Damage, BondDamage, StrainEnergyDensity, Displacement };
+constexpr int kOutputFields = 4;
+
+// A set of output fields (the order of a case file's list does not matter).
+struct OutputFields {
+  std::uint8_t bits = 0;
+  OutputFields() = default;
+  OutputFields(std::initializer_list<OutputField> fs) {
+    for (auto f : fs) add(f);
+  }
+  bool has(OutputField f) const { return bits & (1u << int(f)); }
+  void add(OutputField f) { bits = std::uint8_t(bits | (1u << int(f))); }
+  bool operator==(const OutputFields&) const = default;
+};
 
 // Specimen outline. The rectangle occupies [-width/2, width/2] x [-height/2, height/2] (m).
 // `geo` names a gmsh .geo/.msh outline instead (then width/height are its bounding box).
@@ -20,13 +46,13 @@ struct SpecimenSpec {
 };
 
 struct GridSpec {
-  std::string kind = "uniform";  // "uniform" (cell centres, stencil) or "mesh" (gmsh centroids)
+  GridKind kind = GridKind::Uniform;
   double dx = 0.5e-3;            // m
   int m = 4;                     // horizon = m * dx
 };
 
 struct MaterialSpec {
-  std::string model = "pmb";  // "pmb" or "rock"
+  MaterialModel model = MaterialModel::Pmb;
   double E = 13.94e9;         // Pa
   double nu = 1.0 / 3.0;      // -
   double density = 2449.0;    // kg/m^3
@@ -39,21 +65,21 @@ struct MaterialSpec {
   double beta_t = 7.0;   // st  = beta_t  * s2t
   double gamma_c = 0.8;
   double beta_c = 7.0;
-  std::string history = "irreversible";  // or "elastic"
+  History history = History::Irreversible;
 };
 
 struct LoadingSpec {
-  std::string kind = "displacement";  // "displacement" (boundary layers) or "traction"
+  LoadingKind kind = LoadingKind::Displacement;
   double rate = -5e-8;                // m per step (ADR) or m/s (explicit); < 0 compresses
   int layers = 3;                     // rows of virtual boundary points top and bottom
-  std::string lateral = "free";       // layer x displacement: "free" or "fixed"
+  Lateral lateral = Lateral::Free;
   double sigma_x = 0.0;               // Pa, traction on left/right edges, tension positive
   double sigma_y = 0.0;               // Pa, traction on top/bottom edges
   double ramp_steps = 0;              // traction ramps linearly over this many steps (0 = at once)
 };
 
 struct SolverSpec {
-  std::string kind = "adr";      // "adr" or "explicit"
+  SolverKind kind = SolverKind::Adr;
   int steps = 20000;             // load steps
   double dt = 1.0;  // ADR pseudo step (-) or explicit time step (s); explicit 0 = 0.8 x stable
   int iterations_per_step = 1;   // ADR iterations per load increment (upper bound with tolerance)
@@ -63,17 +89,15 @@ struct SolverSpec {
 
 struct OutputSpec {
   int every = 500;  // write a frame every this many steps (0: final frame only)
-  std::vector<std::string> fields = {"damage", "strain_energy_density", "displacement"};
-  bool has(const std::string& f) const {
-    for (const auto& x : fields)
-      if (x == f) return true;
-    return false;
-  }
+  OutputFields fields{OutputField::Damage, OutputField::StrainEnergyDensity,
+                      OutputField::Displacement};
+  double checkpoint_minutes = 5;  // wall-clock minutes between checkpoints
+  bool has(OutputField f) const { return fields.has(f); }
 };
 
 // One pre-existing flaw (MODEL.md 8). Coordinates from the specimen centre, metres.
 struct FlawSpec {
-  std::string kind = "straight";  // "straight", "sinusoid" or "polyline"
+  FlawKind kind = FlawKind::Straight;
   std::array<double, 2> center = {0.0, 0.0};
   double length = 0.0;
   double angle_deg = 0.0;  // from the x axis, counter-clockwise

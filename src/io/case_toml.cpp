@@ -1,10 +1,8 @@
 #include "io/case_toml.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <fstream>
-#include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -13,172 +11,151 @@
 #include <toml++/toml.h>
 
 #include "core/errors.hpp"
+#include "io/case_schema.hpp"
 
 namespace pdp {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A numeric range with open or closed ends, and how to say it.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-  bool contains(double v) const {
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::table: return "a table";
+    default: return "a date or time";
   }
-  std::string text(const std::string& unit) const {
-    const std::string u = unit.empty() ? "" : " " + unit;
-    if (lo == -kInf && hi == kInf) return "a finite number" + u;
-    if (hi == kInf) return fmt::format("{} {:g}{}", lo_open ? ">" : ">=", lo, u);
-    if (lo == -kInf) return fmt::format("{} {:g}{}", hi_open ? "<" : "<=", hi, u);
-    return fmt::format("in {}{:g}, {:g}{}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]", u);
-  }
-};
-constexpr Range positive{0, kInf, true, false};
-constexpr Range non_negative{0, kInf, false, false};
-
-// Reads the keys of one table, remembering which were used so unknown ones can be refused.
-class Section {
- public:
-  Section(const toml::table* table, std::string prefix) : t_(table), prefix_(std::move(prefix)) {}
-
-  const toml::node* get(const std::string& key) {
-    used_.insert(key);
-    return t_ ? t_->get(key) : nullptr;
-  }
-  std::string path(const std::string& key) const {
-    return prefix_.empty() ? key : prefix_ + "." + key;
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
-    throw CaseError(path(key), msg);
-  }
-
-  double number(const std::string& key, double def, Range range, const std::string& unit,
-                bool required = false) {
-    const toml::node* n = get(key);
-    if (!n) {
-      if (required) fail(key, fmt::format("is required: a number {}", range.text(unit)));
-      return def;
-    }
-    double v;
-    if (auto d = n->value_exact<double>())
-      v = *d;
-    else if (auto i = n->value_exact<std::int64_t>())
-      v = double(*i);
-    else
-      fail(key, fmt::format("must be a number {}, got {}", range.text(unit), type_name(*n)));
-    if (!range.contains(v)) fail(key, fmt::format("must be {}, got {:g}", range.text(unit), v));
-    return v;
-  }
-  int integer(const std::string& key, int def, int lo, int hi) {
-    const toml::node* n = get(key);
-    if (!n) return def;
-    auto i = n->value_exact<std::int64_t>();
-    if (!i) fail(key, fmt::format("must be an integer in [{}, {}], got {}", lo, hi, type_name(*n)));
-    if (*i < lo || *i > hi) fail(key, fmt::format("must be an integer in [{}, {}], got {}", lo, hi, *i));
-    return int(*i);
-  }
-  bool boolean(const std::string& key, bool def) {
-    const toml::node* n = get(key);
-    if (!n) return def;
-    auto b = n->value_exact<bool>();
-    if (!b) fail(key, fmt::format("must be true or false, got {}", type_name(*n)));
-    return *b;
-  }
-  std::string string(const std::string& key, const std::string& def) {
-    const toml::node* n = get(key);
-    if (!n) return def;
-    auto s = n->value_exact<std::string>();
-    if (!s) fail(key, fmt::format("must be a string, got {}", type_name(*n)));
-    return *s;
-  }
-  std::string choice(const std::string& key, const std::string& def,
-                     const std::vector<std::string>& allowed) {
-    std::string v = string(key, def);
-    for (const auto& a : allowed)
-      if (v == a) return v;
-    fail(key, fmt::format("must be one of \"{}\", got \"{}\"", fmt::join(allowed, "\", \""), v));
-  }
-  std::array<double, 2> point(const std::string& key, std::array<double, 2> def, bool required) {
-    const toml::node* n = get(key);
-    if (!n) {
-      if (required) fail(key, "is required: [x, y] in m");
-      return def;
-    }
-    return as_point(*n, path(key));
-  }
-  static std::array<double, 2> as_point(const toml::node& n, const std::string& where) {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
-      throw CaseError(where, "must be a point [x, y] of two numbers (m)");
-    auto num = [](const toml::node& x) {
-      if (auto d = x.value_exact<double>()) return *d;
-      return double(*x.value_exact<std::int64_t>());
-    };
-    return {num((*a)[0]), num((*a)[1])};
-  }
-  // Refuses keys this section does not know.
-  void finish() const {
-    if (!t_) return;
-    for (const auto& [k, v] : *t_) {
-      const std::string key(k.str());
-      if (!used_.count(key))
-        fail(key, fmt::format("unknown key; [{}] takes: {}", prefix_.empty() ? "top level" : prefix_,
-                              fmt::join(used_, ", ")));
-    }
-  }
-  static std::string type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a float";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
-    }
-  }
-
- private:
-  const toml::table* t_;
-  std::string prefix_;
-  std::set<std::string> used_;
-};
-
-const toml::table* subtable(const toml::table& root, const std::string& name) {
-  const toml::node* n = root.get(name);
-  if (!n) return nullptr;
-  if (!n->is_table()) throw CaseError(name, "must be a table [" + name + "]");
-  return n->as_table();
 }
 
-void read_flaws(const toml::table& root, Case& c) {
-  const toml::node* n = root.get("flaw");
-  if (!n) return;
-  const toml::array* arr = n->as_array();
+std::optional<double> as_number(const toml::node& n) {
+  if (auto d = n.value_exact<double>()) return *d;
+  if (auto i = n.value_exact<std::int64_t>()) return double(*i);
+  return std::nullopt;
+}
+
+Point as_point(const toml::node& n, const std::string& where) {
+  const toml::array* a = n.as_array();
+  std::optional<double> x, y;
+  if (a && a->size() == 2) {
+    x = as_number((*a)[0]);
+    y = as_number((*a)[1]);
+  }
+  if (!x || !y || !std::isfinite(*x) || !std::isfinite(*y))
+    throw CaseError(where, "must be a point [x, y] of two finite numbers (m)");
+  return {*x, *y};
+}
+
+// The value of one key, checked against its entry in the table.
+template <class T>
+KeyValue read_value(const KeyDef<T>& k, const toml::node& n, const std::string& where) {
+  auto fail = [&](const std::string& msg) -> KeyValue { throw CaseError(where, msg); };
+  switch (k.type) {
+    case KeyType::Number: {
+      const auto v = as_number(n);
+      if (!v) return fail(fmt::format("must be a number {}, got {}", k.allowed(), type_name(n)));
+      if (!k.range.contains(*v)) return fail(fmt::format("must be {}, got {:g}", k.allowed(), *v));
+      return *v;
+    }
+    case KeyType::Integer: {
+      const auto i = n.value_exact<std::int64_t>();
+      if (!i) return fail(fmt::format("must be {}, got {}", k.allowed(), type_name(n)));
+      if (!k.range.contains(double(*i))) return fail(fmt::format("must be {}, got {}", k.allowed(), *i));
+      return *i;
+    }
+    case KeyType::Boolean: {
+      const auto b = n.value_exact<bool>();
+      if (!b) return fail(fmt::format("must be true or false, got {}", type_name(n)));
+      return *b;
+    }
+    case KeyType::String: {
+      const auto s = n.value_exact<std::string>();
+      if (!s) return fail(fmt::format("must be a string, got {}", type_name(n)));
+      return *s;
+    }
+    case KeyType::Choice: {
+      const auto s = n.value_exact<std::string>();
+      if (!s) return fail(fmt::format("must be {}, got {}", k.allowed(), type_name(n)));
+      for (const auto& c : k.choices)
+        if (*s == c) return *s;
+      return fail(fmt::format("must be {}, got \"{}\"", k.allowed(), *s));
+    }
+    case KeyType::FieldList: {
+      const toml::array* a = n.as_array();
+      if (!a) return fail(fmt::format("must be {}, got {}", k.allowed(), type_name(n)));
+      std::vector<std::string> names;
+      for (const auto& e : *a) {
+        const auto s = e.value_exact<std::string>();
+        if (!s || std::find(k.choices.begin(), k.choices.end(), *s) == k.choices.end())
+          return fail(fmt::format("entries must be among \"{}\"", fmt::join(k.choices, "\", \"")));
+        names.push_back(*s);
+      }
+      return names;
+    }
+    case KeyType::Point: return as_point(n, where);
+    case KeyType::PointList: {
+      const toml::array* a = n.as_array();
+      if (!a || a->size() < 2) return fail("must be " + k.allowed());
+      std::vector<Point> pts;
+      for (std::size_t q = 0; q < a->size(); ++q)
+        pts.push_back(as_point((*a)[q], fmt::format("{}[{}]", where, q)));
+      return pts;
+    }
+  }
+  return fail("has an unknown type");
+}
+
+std::string known_keys(const std::string& section) {
+  std::vector<std::string> names;
+  for (const auto& k : case_keys())
+    if (k.section() == section) names.push_back(k.leaf());
+  if (section.empty()) {
+    for (const auto& s : case_sections()) names.push_back(s);
+    names.push_back("flaw");
+  }
+  return fmt::format("unknown key; [{}] takes: {}", section.empty() ? "top level" : section,
+                     fmt::join(names, ", "));
+}
+
+void read_key(Case& c, const std::string& dotted, const toml::node& n, std::set<std::string>& given) {
+  const KeyDef<Case>* k = find_case_key(dotted);
+  const auto dot = dotted.find('.');
+  if (!k) throw CaseError(dotted, known_keys(dot == std::string::npos ? "" : dotted.substr(0, dot)));
+  k->set(c, read_value(*k, n, dotted));
+  given.insert(dotted);
+}
+
+void read_flaws(const toml::node& n, Case& c) {
+  const toml::array* arr = n.as_array();
   if (!arr) throw CaseError("flaw", "must be an array of tables [[flaw]]");
+  const auto& keys = flaw_keys();
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const std::string where = fmt::format("flaw[{}]", i);
     const toml::table* t = (*arr)[i].as_table();
     if (!t) throw CaseError(where, "must be a table [[flaw]]");
-    Section s(t, where);
     FlawSpec f;
-    f.kind = s.choice("kind", "straight", {"straight", "sinusoid", "polyline"});
-    f.width = s.number("width", 0.0, non_negative, "m");
-    if (f.kind == "polyline") {
-      const toml::node* p = s.get("points");
-      const toml::array* pts = p ? p->as_array() : nullptr;
-      if (!pts || pts->size() < 2)
-        s.fail("points", "is required for a polyline: at least two points [[x, y], ...] (m)");
-      for (std::size_t q = 0; q < pts->size(); ++q)
-        f.points.push_back(Section::as_point((*pts)[q], fmt::format("{}.points[{}]", where, q)));
-    } else {
-      f.center = s.point("center", {0.0, 0.0}, false);
-      f.length = s.number("length", 0.0, positive, "m", true);
-      f.angle_deg = s.number("angle_deg", 0.0, Range{-360, 360}, "deg");
+    if (const toml::node* kn = t->get("kind")) keys[0].set(f, read_value(keys[0], *kn, where + ".kind"));
+    auto applies = [&](const KeyDef<FlawSpec>& k) {
+      return k.kinds.empty() || std::find(k.kinds.begin(), k.kinds.end(), f.kind) != k.kinds.end();
+    };
+    std::vector<std::string> takes;
+    for (const auto& k : keys)
+      if (applies(k)) takes.push_back(k.leaf());
+    const std::string kind = name_of(f.kind);
+    for (const auto& [name, node] : *t) {
+      const std::string leaf(name.str()), key = where + "." + leaf;
+      const auto k = std::find_if(keys.begin(), keys.end(), [&](const auto& d) { return d.leaf() == leaf; });
+      if (k == keys.end() || !applies(*k))
+        throw CaseError(key, fmt::format("{}; a {} flaw takes: {}",
+                                         k == keys.end() ? "unknown key" : "not a key of its kind",
+                                         kind, fmt::join(takes, ", ")));
+      k->set(f, read_value(*k, node, key));
     }
-    s.finish();
+    for (const auto& k : keys)
+      if (k.required && applies(k) && !t->get(k.leaf()))
+        throw CaseError(where + "." + k.leaf(),
+                        fmt::format("is required for a {} flaw: {}", kind, k.allowed()));
     c.flaws.push_back(f);
   }
 }
@@ -186,135 +163,127 @@ void read_flaws(const toml::table& root, Case& c) {
 Case parse_root(const toml::table& root, const std::filesystem::path& file) {
   Case c;
   c.source = file;
-  Section top(&root, "");
-  c.name = top.string("name", file.empty() ? "default" : file.stem().string());
-  for (char ch : c.name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.'))
-      top.fail("name", "may hold only letters, digits, '-', '_' and '.', got \"" + c.name + "\"");
-  for (const char* t : {"specimen", "grid", "material", "loading", "solver", "output", "flaw"})
-    top.get(t);
-  top.finish();
-
-  {
-    Section s(subtable(root, "specimen"), "specimen");
-    auto& p = c.specimen;
-    p.width = s.number("width", p.width, Range{0, 100, true, false}, "m");
-    p.height = s.number("height", p.height, Range{0, 100, true, false}, "m");
-    p.thickness = s.number("thickness", p.thickness, Range{0, 100, true, false}, "m");
-    p.geo = s.string("geo", "");
-    s.finish();
-    if (!p.geo.empty()) {
-      const auto path = file.parent_path() / p.geo;
-      if (!std::filesystem::exists(path))
-        s.fail("geo", "names a file that does not exist: " + path.string());
+  std::set<std::string> given;
+  const auto& sections = case_sections();
+  for (const auto& [name, node] : root) {
+    const std::string key(name.str());
+    if (key == "flaw") {
+      read_flaws(node, c);
+    } else if (std::find(sections.begin(), sections.end(), key) != sections.end()) {
+      const toml::table* t = node.as_table();
+      if (!t) throw CaseError(key, "must be a table [" + key + "]");
+      for (const auto& [leaf, value] : *t) read_key(c, key + "." + std::string(leaf.str()), value, given);
+    } else {
+      read_key(c, key, node, given);
     }
   }
-  {
-    Section s(subtable(root, "grid"), "grid");
-    auto& g = c.grid;
-    g.kind = s.choice("kind", g.kind, {"uniform", "mesh"});
-    const double smallest = std::min(c.specimen.width, c.specimen.height);
-    g.dx = s.number("dx", g.dx, Range{0, smallest / 4, true, false}, "m (a quarter of the specimen's smaller side at most)");
-    g.m = s.integer("m", g.m, 1, 10);
-    s.finish();
-  }
-  {
-    Section s(subtable(root, "material"), "material");
-    auto& m = c.material;
-    m.model = s.choice("model", m.model, {"pmb", "rock"});
-    m.E = s.number("E", m.E, positive, "Pa");
-    m.nu = s.number("nu", m.nu, Range{0, 0.5, true, true}, "");
-    m.density = s.number("density", m.density, positive, "kg/m^3");
-    m.s0 = s.number("s0", m.s0, Range{0, 1, true, true}, "");
-    m.ft = s.number("ft", m.ft, positive, "Pa");
-    m.fc = s.number("fc", m.fc, positive, "Pa");
-    const Range gamma{0, 1, true, true}, beta{1, kInf, true, false};
-    m.gamma_t = s.number("gamma_t", m.gamma_t, gamma, "(0 < gamma_t < 1)");
-    m.beta_t = s.number("beta_t", m.beta_t, beta, "(beta_t > 1)");
-    m.gamma_c = s.number("gamma_c", m.gamma_c, gamma, "(0 < gamma_c < 1)");
-    m.beta_c = s.number("beta_c", m.beta_c, beta, "(beta_c > 1)");
-    m.history = s.choice("history", m.history, {"irreversible", "elastic"});
-    s.finish();
-  }
-  {
-    Section s(subtable(root, "loading"), "loading");
-    auto& l = c.loading;
-    l.kind = s.choice("kind", l.kind, {"displacement", "traction"});
-    l.rate = s.number("rate", l.rate, Range{-c.grid.dx, c.grid.dx}, "m per step or m/s (|rate| <= dx)");
-    l.layers = s.integer("layers", l.layers, 1, 20);
-    l.lateral = s.choice("lateral", l.lateral, {"free", "fixed"});
-    l.sigma_x = s.number("sigma_x", l.sigma_x, Range{-1e10, 1e10}, "Pa");
-    l.sigma_y = s.number("sigma_y", l.sigma_y, Range{-1e10, 1e10}, "Pa");
-    l.ramp_steps = s.number("ramp_steps", l.ramp_steps, non_negative, "steps");
-    s.finish();
-  }
-  {
-    Section s(subtable(root, "solver"), "solver");
-    auto& v = c.solver;
-    v.kind = s.choice("kind", v.kind, {"adr", "explicit"});
-    v.steps = s.integer("steps", v.steps, 1, 1000000000);
-    v.dt = s.number("dt", v.kind == "adr" ? 1.0 : 0.0,
-                    v.kind == "adr" ? positive : non_negative,
-                    v.kind == "adr" ? "(pseudo time step)" : "s (0: 0.8 x the stable step)");
-    v.iterations_per_step = s.integer("iterations_per_step", v.iterations_per_step, 1, 1000000);
-    v.tolerance = s.number("tolerance", v.tolerance, Range{0, 1, false, true}, "(relative residual)");
-    v.surface_correction = s.boolean("surface_correction", v.surface_correction);
-    s.finish();
-  }
-  {
-    Section s(subtable(root, "output"), "output");
-    auto& o = c.output;
-    o.every = s.integer("every", o.every, 0, 1000000000);
-    if (const toml::node* n = s.get("fields")) {
-      const toml::array* a = n->as_array();
-      if (!a) s.fail("fields", "must be an array of strings");
-      const std::vector<std::string> allowed = {"damage", "bond_damage", "strain_energy_density",
-                                                "displacement"};
-      o.fields.clear();
-      for (const auto& e : *a) {
-        auto v = e.value_exact<std::string>();
-        if (!v || std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
-          s.fail("fields", fmt::format("entries must be among \"{}\"", fmt::join(allowed, "\", \"")));
-        o.fields.push_back(*v);
-      }
-    }
-    s.finish();
-  }
-  read_flaws(root, c);
-
-  if (c.grid.kind == "mesh" && c.loading.kind == "displacement")
-    throw CaseError("grid.kind", "\"mesh\" supports loading.kind = \"traction\" only: boundary "
-                                 "layers are rows of the uniform grid");
+  // Defaults that depend on other keys.
+  if (!given.count("name")) c.name = file.empty() ? "default" : file.stem().string();
+  if (!given.count("solver.dt")) c.solver.dt = c.solver.kind == SolverKind::Adr ? 1.0 : 0.0;
+  check_case_rules(c);
   return c;
+}
+
+// A --set override: the key, the value as the command line gave it.
+struct Override {
+  std::string text, key, value;
+};
+
+Override split_override(const std::string& text, const std::string& where) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseFileError(fmt::format("{}: --set {}: expected KEY=VALUE, e.g. --set material.E=20e9", where, text));
+  Override o{text, text.substr(0, eq), text.substr(eq + 1)};
+  const KeyDef<Case>* k = find_case_key(o.key);
+  if (!k)
+    throw CaseFileError(fmt::format(
+        "{}: --set {}: {}: {}", where, text, o.key,
+        o.key.rfind("flaw", 0) == 0 ? "[[flaw]] keys cannot be set from the command line; edit the case file"
+                                    : "unknown key (`pdpipe keys` lists them)"));
+  return o;
+}
+
+// Puts an override into the parsed file, where the file's own value would be.
+void apply_override(toml::table& root, const Override& o) {
+  const KeyDef<Case>& k = *find_case_key(o.key);
+  toml::table holder;
+  if (k.type == KeyType::String || k.type == KeyType::Choice) {
+    std::string v = o.value;  // names need no quotes on a command line
+    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+    holder.insert("v", v);
+  } else {
+    try {
+      holder = toml::parse("v = " + o.value);
+    } catch (const toml::parse_error&) {
+      holder.insert("v", o.value);  // the type check then says what was expected
+    }
+  }
+  toml::node& value = *holder.get("v");
+  const std::string section = k.section();
+  if (section.empty()) {
+    root.insert_or_assign(k.leaf(), std::move(value));
+    return;
+  }
+  if (!root.contains(section)) root.insert(section, toml::table{});
+  if (toml::table* t = root.get(section)->as_table()) t->insert_or_assign(k.leaf(), std::move(value));
+}
+
+std::string where_of(const std::filesystem::path& file) {
+  return file.empty() ? "<built-in case>" : file.string();
 }
 
 }  // namespace
 
 CaseFileError case_file_error(const Case& kase, const CaseError& e) {
-  const std::string where = kase.source.empty() ? "<built-in case>" : kase.source.string();
-  return CaseFileError(fmt::format("{}: {}: {}", where, e.key(), e.what()));
+  return CaseFileError(fmt::format("{}: {}: {}", where_of(kase.source), e.key(), e.what()));
 }
 
 Case parse_case(const std::string& text, const std::filesystem::path& file) {
-  const std::string where = file.empty() ? "<built-in case>" : file.string();
+  return parse_case(text, file, {});
+}
+
+Case parse_case(const std::string& text, const std::filesystem::path& file,
+                const std::vector<std::string>& sets) {
+  const std::string where = where_of(file);
+  std::map<std::string, std::string> set_of;  // key -> the --set that gave it
   try {
     toml::table root = toml::parse(text, file.string());
+    if (root.empty())
+      throw CaseFileError(fmt::format(
+          "{}: holds no keys (an empty or comments-only file); `pdpipe run --default` (or no "
+          "case at all) runs the built-in case",
+          where));
+    for (const auto& s : sets) {
+      const Override o = split_override(s, where);
+      apply_override(root, o);
+      set_of[o.key] = o.text;
+    }
     return parse_root(root, file);
   } catch (const toml::parse_error& e) {
     throw CaseFileError(fmt::format("{}:{}:{}: TOML syntax error: {}", where,
                                     e.source().begin.line, e.source().begin.column,
                                     e.description()));
   } catch (const CaseError& e) {
+    const auto s = set_of.find(e.key());
+    if (s != set_of.end())
+      throw CaseFileError(fmt::format("{}: --set {}: {}: {}", where, s->second, e.key(), e.what()));
     throw CaseFileError(fmt::format("{}: {}: {}", where, e.key(), e.what()));
   }
 }
 
-Case load_case(const std::filesystem::path& file) {
+Case load_case(const std::filesystem::path& file) { return load_case(file, {}); }
+
+Case load_case(const std::filesystem::path& file, const std::vector<std::string>& sets) {
+  if (std::filesystem::is_directory(file))
+    throw CaseFileError(fmt::format(
+        "{}: is a folder, not a case file: it holds no keys (to continue a run folder: pdpipe run "
+        "--resume {}; `pdpipe run --default` runs the built-in case)",
+        file.string(), file.string()));
   std::ifstream in(file);
   if (!in) throw CaseFileError(file.string() + ": cannot open the case file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_case(ss.str(), file);
+  return parse_case(ss.str(), file, sets);
 }
 
 std::vector<std::string> case_warnings(const Case& c) {

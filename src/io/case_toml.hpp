@@ -19,19 +19,25 @@ class CaseFileError : public std::runtime_error {
 // A CaseError raised after loading (geometry, law, time step), with the case's file named.
 CaseFileError case_file_error(const Case& kase, const CaseError& e);
 
-// Parses and validates; throws CaseFileError ("FILE: KEY: message") on any problem: syntax,
-// unknown keys, wrong types, out-of-range values, invalid combinations.
+// Parses and validates against the key table (io/case_schema.hpp); throws CaseFileError
+// ("FILE: KEY: message") on any problem: syntax, a file with no keys, unknown keys, wrong
+// types, out-of-range values, invalid combinations (checked after defaults are filled in).
 Case load_case(const std::filesystem::path& file);
 Case parse_case(const std::string& toml_text, const std::filesystem::path& file_for_messages);
+// The same with `pdpipe run --set KEY=VALUE` overrides, each validated like the file's own
+// values; a message about one names the --set ("FILE: --set KEY=VALUE: KEY: message").
+Case load_case(const std::filesystem::path& file, const std::vector<std::string>& sets);
+Case parse_case(const std::string& toml_text, const std::filesystem::path& file_for_messages,
+                const std::vector<std::string>& sets);
 
 // Non-fatal remarks (e.g. nu far from 1/3, which bond-based PD cannot represent).
 std::vector<std::string> case_warnings(const Case& kase);
 
-// The resolved case as TOML: every key, defaults filled in, units in comments. Loading this
-// text gives back the same Case.
+// The resolved case as TOML: every key of the table, defaults filled in, units in comments
+// (a flaw's keys of its kind only). Loading this text gives back the same Case.
 std::string to_toml(const Case& kase);
 
 // The built-in default case of `pdpipe run` with no file: the coarse intact compression test.
-Case default_case();
+Case default_case(const std::vector<std::string>& sets = {});
 
 }  // namespace pdp

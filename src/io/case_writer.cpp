@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include "io/case_schema.hpp"
 #include "io/case_toml.hpp"
 
 namespace pdp {
@@ -7,87 +8,68 @@ namespace pdp {
 namespace {
 // Shortest text that reads back as the same double.
 std::string num(double v) { return fmt::format("{}", v); }
-std::string str(const std::string& s) { return "\"" + s + "\""; }
-std::string point(const std::array<double, 2>& p) { return "[" + num(p[0]) + ", " + num(p[1]) + "]"; }
+std::string point(const Point& p) { return "[" + num(p[0]) + ", " + num(p[1]) + "]"; }
+std::string str(const std::string& s) {
+  std::string t = "\"";
+  for (unsigned char ch : s) {
+    if (ch == '"' || ch == '\\')
+      t += std::string("\\") + char(ch);
+    else if (ch < 0x20 || ch == 0x7f)
+      t += fmt::format("\\u{:04X}", ch);
+    else
+      t += char(ch);
+  }
+  return t + "\"";
+}
+
+std::string toml_value(const KeyValue& v) {
+  struct V {
+    std::string operator()(double d) const { return num(d); }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(const std::string& s) const { return str(s); }
+    std::string operator()(const std::vector<std::string>& l) const {
+      std::string t;
+      for (const auto& s : l) t += (t.empty() ? "" : ", ") + str(s);
+      return "[" + t + "]";
+    }
+    std::string operator()(const Point& p) const { return point(p); }
+    std::string operator()(const std::vector<Point>& ps) const {
+      std::string t;
+      for (const auto& p : ps) t += (t.empty() ? "" : ", ") + point(p);
+      return "[" + t + "]";
+    }
+  };
+  return std::visit(V{}, v);
+}
+
+template <class T>
+std::string line(const KeyDef<T>& k, const T& t) {
+  return fmt::format("{} = {}{}\n", k.leaf(), toml_value(k.get(t)),
+                     k.unit == "-" ? "" : "  # " + k.unit);
+}
 }  // namespace
 
 std::string to_toml(const Case& c) {
   std::string t;
-  auto line = [&](const std::string& key, const std::string& value, const std::string& unit) {
-    t += fmt::format("{} = {}{}\n", key, value, unit.empty() ? "" : "  # " + unit);
-  };
-  line("name", str(c.name), "");
-  t += "\n[specimen]\n";
-  line("width", num(c.specimen.width), "m");
-  line("height", num(c.specimen.height), "m");
-  line("thickness", num(c.specimen.thickness), "m");
-  if (!c.specimen.geo.empty()) line("geo", str(c.specimen.geo), "outline file, relative to the case");
-  t += "\n[grid]\n";
-  line("kind", str(c.grid.kind), "");
-  line("dx", num(c.grid.dx), "m");
-  line("m", std::to_string(c.grid.m), "horizon = m * dx");
-  t += "\n[material]\n";
-  const auto& m = c.material;
-  line("model", str(m.model), "");
-  line("E", num(m.E), "Pa");
-  line("nu", num(m.nu), "-");
-  line("density", num(m.density), "kg/m^3");
-  if (m.model == "pmb") {
-    line("s0", num(m.s0), "critical stretch, -");
-  } else {
-    line("ft", num(m.ft), "Pa");
-    line("fc", num(m.fc), "Pa");
-    line("gamma_t", num(m.gamma_t), "s1t = gamma_t * ft/E");
-    line("beta_t", num(m.beta_t), "st = beta_t * ft/E");
-    line("gamma_c", num(m.gamma_c), "s1c = gamma_c * (-fc/E)");
-    line("beta_c", num(m.beta_c), "sc = beta_c * (-fc/E)");
-    line("history", str(m.history), "");
+  std::string section;
+  for (const auto& k : case_keys()) {
+    if (k.section() != section) {
+      section = k.section();
+      t += "\n[" + section + "]\n";
+    }
+    t += line(k, c);
   }
-  t += "\n[loading]\n";
-  const auto& l = c.loading;
-  line("kind", str(l.kind), "");
-  if (l.kind == "displacement") {
-    line("rate", num(l.rate), c.solver.kind == "adr" ? "m per step, each layer" : "m/s, each layer");
-    line("layers", std::to_string(l.layers), "rows of boundary points");
-    line("lateral", str(l.lateral), "");
-  } else {
-    line("sigma_x", num(l.sigma_x), "Pa, tension positive");
-    line("sigma_y", num(l.sigma_y), "Pa, tension positive");
-    line("ramp_steps", num(l.ramp_steps), "steps");
-  }
-  t += "\n[solver]\n";
-  const auto& v = c.solver;
-  line("kind", str(v.kind), "");
-  line("steps", std::to_string(v.steps), "");
-  line("dt", num(v.dt), v.kind == "adr" ? "pseudo time step" : "s");
-  if (v.kind == "adr") {
-    line("iterations_per_step", std::to_string(v.iterations_per_step), "");
-    line("tolerance", num(v.tolerance), "relative residual, 0 = fixed iterations");
-  }
-  line("surface_correction", v.surface_correction ? "true" : "false", "");
-  t += "\n[output]\n";
-  line("every", std::to_string(c.output.every), "steps");
-  std::string fields;
-  for (const auto& f : c.output.fields) fields += (fields.empty() ? "" : ", ") + str(f);
-  line("fields", "[" + fields + "]", "");
   for (const auto& f : c.flaws) {
     t += "\n[[flaw]]\n";
-    line("kind", str(f.kind), "");
-    if (f.kind == "polyline") {
-      std::string pts;
-      for (const auto& p : f.points) pts += (pts.empty() ? "" : ", ") + point(p);
-      line("points", "[" + pts + "]", "m");
-    } else {
-      line("center", point(f.center), "m");
-      line("length", num(f.length), "m");
-      line("angle_deg", num(f.angle_deg), "deg");
-    }
-    line("width", num(f.width), "m");
+    for (const auto& k : flaw_keys())
+      if (k.kinds.empty() || std::find(k.kinds.begin(), k.kinds.end(), f.kind) != k.kinds.end())
+        t += line(k, f);
   }
   return t;
 }
 
-Case default_case() {
+Case default_case(const std::vector<std::string>& sets) {
   // The coarse twin of the paper's intact uniaxial compression (4.1): a minute on 2 cores.
   static const char* text = R"(name = "default-intact-compression-coarse"
 [specimen]
@@ -118,7 +100,7 @@ steps = 12000
 [output]
 every = 1000
 )";
-  return parse_case(text, "");
+  return parse_case(text, "", sets);
 }
 
 }  // namespace pdp

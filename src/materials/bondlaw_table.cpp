@@ -16,11 +16,6 @@ struct Row {
   double g, alpha, w;
 };
 
-CaseError unknown_model(const MaterialSpec& m) {
-  return CaseError("material.model",
-                   fmt::format("material.model must be \"pmb\" or \"rock\", got \"{}\"", m.model));
-}
-
 // Eq. 7 as an envelope: g/c = s until s0, then broken; w is the work integral.
 Row pmb_row(double s0, double s) {
   const bool broken = s > s0;
@@ -31,8 +26,7 @@ Row pmb_row(double s0, double s) {
 
 void write_bondlaw_csv(std::ostream& os, const MaterialSpec& m, double from, double to, int n) {
   if (n < 1) throw std::invalid_argument(fmt::format("bond-law table needs n >= 1, got {}", n));
-  const bool rock = m.model == "rock";
-  if (!rock && m.model != "pmb") throw unknown_model(m);
+  const bool rock = m.model == MaterialModel::Rock;
   // Built only for "rock", so a PMB material's rock parameters are never validated.
   std::optional<RockEnvelope> env;
   if (rock) env.emplace(m);
@@ -46,8 +40,7 @@ void write_bondlaw_csv(std::ostream& os, const MaterialSpec& m, double from, dou
 }
 
 std::pair<double, double> default_bondlaw_range(const MaterialSpec& m) {
-  if (m.model == "pmb") return {-2.0 * m.s0, 2.0 * m.s0};
-  if (m.model != "rock") throw unknown_model(m);
+  if (m.model == MaterialModel::Pmb) return {-2.0 * m.s0, 2.0 * m.s0};
   const RockEnvelope env(m);
   return {1.1 * env.sc, 1.1 * env.st};
 }

@@ -11,7 +11,7 @@ namespace pdp {
 // CSV `s,g_over_c,alpha,w_over_c` on the loading envelope of m's law ("pmb" or "rock"), at n
 // evenly spaced stretches from `from` to `to` inclusive, each value with 10 significant digits.
 // w_over_c is the work integral of g/c from 0 (constant once the bond has broken).
-// Throws CaseError for an unknown material.model or invalid rock parameters,
+// Throws CaseError for invalid rock parameters,
 // std::invalid_argument for n < 1.
 void write_bondlaw_csv(std::ostream& os, const MaterialSpec& m, double from, double to, int n);
 

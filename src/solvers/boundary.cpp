@@ -6,7 +6,7 @@ Boundary::Boundary(const Body& body, const Case& kase) : body_(body) {
   const std::int64_t n = body.n();
   free_x_.assign(n, 0.0);
   free_y_.assign(n, 0.0);
-  lateral_fixed_ = kase.loading.lateral == "fixed";
+  lateral_fixed_ = kase.loading.lateral == Lateral::Fixed;
   width_ = kase.specimen.width;
   height_ = kase.specimen.height;
   thickness_ = kase.specimen.thickness;

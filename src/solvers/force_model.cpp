@@ -40,8 +40,8 @@ class BondForces final : public ForceModel {
 }  // namespace
 
 std::unique_ptr<ForceModel> make_force_model(const MaterialSpec& material, Body& body) {
-  if (material.model == "rock") {
-    if (material.history == "elastic")
+  if (material.model == MaterialModel::Rock) {
+    if (material.history == History::Elastic)
       return std::make_unique<BondForces<RockElasticLaw>>(RockElasticLaw(material), body);
     return std::make_unique<BondForces<RockIrreversibleLaw>>(RockIrreversibleLaw(material), body);
   }

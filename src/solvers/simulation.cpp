@@ -28,7 +28,7 @@ Simulation::Simulation(const Case& kase, Body body)
       boundary_(body_, case_),
       forces_(make_force_model(case_.material, body_)) {
   stable_dt_ = ExplicitIntegrator::stable_dt(body_, case_.material.density);
-  if (case_.solver.kind == "explicit") {
+  if (case_.solver.kind == SolverKind::Explicit) {
     if (case_.solver.dt > stable_dt_)
       throw CaseError("solver.dt",
                       fmt::format("solver.dt = {:.4g} s exceeds the stable time step {:.4g} s of "
@@ -50,7 +50,7 @@ double Simulation::opening(int step) const {
 
 void Simulation::apply_loads(int step) {
   const LoadingSpec& ld = case_.loading;
-  if (ld.kind == "displacement") {
+  if (ld.kind == LoadingKind::Displacement) {
     boundary_.prescribe(fields_, opening(step), 2.0 * ld.rate);
   } else {
     const double ramp = ld.ramp_steps > 0 ? std::min(1.0, step / ld.ramp_steps) : 1.0;

@@ -20,7 +20,7 @@ sed 's/^E = .*/E = -1.0/' "$work/small.toml" > "$work/bad.toml"
 if "$pdpipe" run "$work/bad.toml" -o "$work/bad" --no-render 2> "$work/err.txt"; then
   fail "a case with E = -1 ran"
 fi
-grep -q "bad.toml: material.E: must be > 0 Pa, got -1" "$work/err.txt" || fail "unclear message: $(cat "$work/err.txt")"
+grep -qF "bad.toml: material.E: must be in (1000, 1e+13] Pa, got -1" "$work/err.txt" || fail "unclear message: $(cat "$work/err.txt")"
 [ ! -e "$work/bad" ] || fail "a refused case left a run folder"
 
 # 2. A run leaves a self-describing folder.

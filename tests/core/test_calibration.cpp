@@ -16,10 +16,10 @@ Case plate(int m, bool correction) {
   c.specimen.width = c.specimen.height = 0.04;
   c.grid.dx = 1e-3;
   c.grid.m = m;
-  c.material.model = "pmb";
+  c.material.model = MaterialModel::Pmb;
   c.material.E = 20e9;
   c.material.nu = 1.0 / 3.0;
-  c.loading.kind = "traction";
+  c.loading.kind = LoadingKind::Traction;
   c.solver.surface_correction = correction;
   return c;
 }

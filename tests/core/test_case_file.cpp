@@ -28,7 +28,7 @@ TEST(CaseFile, OutOfRangeValueNamesFileKeyAndRange) {
   const auto msg = error_of("[material]\nE = -5.0\n");
   expect_has(msg, "bad.toml");
   expect_has(msg, "material.E");
-  expect_has(msg, "> 0 Pa");
+  expect_has(msg, "must be in (1000, 1e+13] Pa");
   expect_has(msg, "-5");
 }
 
@@ -66,8 +66,8 @@ TEST(CaseFile, ResolvedCaseReadsBackTheSame) {
 
 TEST(CaseFile, DefaultCaseIsValid) {
   const Case c = default_case();
-  EXPECT_EQ(c.material.model, "rock");
-  EXPECT_EQ(c.solver.kind, "adr");
+  EXPECT_EQ(c.material.model, MaterialModel::Rock);
+  EXPECT_EQ(c.solver.kind, SolverKind::Adr);
 }
 
 }  // namespace pdp

@@ -18,11 +18,11 @@ Case small_plate() {
   c.specimen.height = 0.05;
   c.grid.dx = 1e-3;
   c.grid.m = 3;
-  c.material.model = "pmb";
+  c.material.model = MaterialModel::Pmb;
   c.material.s0 = 2e-3;
-  c.loading.kind = "displacement";
+  c.loading.kind = LoadingKind::Displacement;
   c.loading.rate = 2e-7;
-  c.solver.kind = "adr";
+  c.solver.kind = SolverKind::Adr;
   c.solver.steps = 300;
   return c;
 }

@@ -21,16 +21,16 @@ Body body_of(const Case& c) {
   return build_body(c, g.specimen, g.flaws);
 }
 
-Case rectangle(const std::string& kind) {
+Case rectangle(GridKind kind) {
   Case c;
   c.specimen.width = 0.03;
   c.specimen.height = 0.02;
   c.grid.kind = kind;
   c.grid.dx = 1e-3;
   c.grid.m = 3;
-  c.material.model = "pmb";
+  c.material.model = MaterialModel::Pmb;
   c.material.s0 = 2e-3;
-  c.loading.kind = "traction";
+  c.loading.kind = LoadingKind::Traction;
   return c;
 }
 
@@ -48,7 +48,7 @@ Case disc_case() { return load_case(PDP_SOURCE_DIR "/tests/data/disc-traction.to
 }  // namespace
 
 TEST(MeshGrid, RectangleGivesTheUniformGridForces) {
-  const Case cu = rectangle("uniform"), cm = rectangle("mesh");
+  const Case cu = rectangle(GridKind::Uniform), cm = rectangle(GridKind::Mesh);
   Body u = body_of(cu), m = body_of(cm);
   ASSERT_TRUE(m.is_mesh());
   ASSERT_FALSE(u.is_mesh());
@@ -83,7 +83,7 @@ TEST(MeshGrid, RectangleGivesTheUniformGridForces) {
 
 TEST(MeshGrid, AdrPlateTensionReachesSigmaOverE) {
   Case c = load_case(PDP_SOURCE_DIR "/cases/verification/plate-tension.toml");
-  c.grid.kind = "mesh";
+  c.grid.kind = GridKind::Mesh;
   c.specimen.width = c.specimen.height = 0.05;
   c.solver.steps = 1500;
   Simulation sim(c, body_of(c));

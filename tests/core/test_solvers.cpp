@@ -80,11 +80,11 @@ TEST(ExplicitDynamics, SuddenTractionConservesEnergy) {
   c.specimen.height = 0.012;
   c.grid.dx = 1e-3;
   c.grid.m = 3;
-  c.material.model = "pmb";
+  c.material.model = MaterialModel::Pmb;
   c.material.s0 = 1.0;
-  c.loading.kind = "traction";
+  c.loading.kind = LoadingKind::Traction;
   c.loading.sigma_x = 5e6;
-  c.solver.kind = "explicit";
+  c.solver.kind = SolverKind::Explicit;
   Body body = body_of(c);
   c.solver.dt = 0.2 * ExplicitIntegrator::stable_dt(body, c.material.density);
   Simulation sim(c, std::move(body));
@@ -110,9 +110,9 @@ TEST(ExplicitDynamics, RefusesATimeStepAboveTheStableOne) {
   Case c;
   c.specimen.width = c.specimen.height = 0.02;
   c.grid.dx = 1e-3;
-  c.material.model = "pmb";
-  c.loading.kind = "traction";
-  c.solver.kind = "explicit";
+  c.material.model = MaterialModel::Pmb;
+  c.loading.kind = LoadingKind::Traction;
+  c.solver.kind = SolverKind::Explicit;
   Body body = body_of(c);
   const double stable = ExplicitIntegrator::stable_dt(body, c.material.density);
   c.solver.dt = 1.5 * stable;
@@ -131,7 +131,7 @@ TEST(Adr, ToleranceIteratesEachIncrementToEquilibrium) {
   c.specimen.height = 0.04;
   c.grid.dx = 1e-3;
   c.grid.m = 3;
-  c.material.model = "pmb";
+  c.material.model = MaterialModel::Pmb;
   c.material.s0 = 1.0;
   c.loading.rate = -1e-7;
   c.solver.iterations_per_step = 20000;

@@ -22,18 +22,18 @@ Specimen rect(double w, double h) {
 // brute force below assumes general position).
 std::vector<FlawSpec> three_flaws(double dx) {
   FlawSpec a;
-  a.kind = "straight";
+  a.kind = FlawKind::Straight;
   a.center = {-14.37 * dx, 9.13 * dx};
   a.length = 17.3 * dx;
   a.angle_deg = 15;
   FlawSpec b;
-  b.kind = "sinusoid";
+  b.kind = FlawKind::Sinusoid;
   b.center = {6.21 * dx, -4.77 * dx};
   b.length = 24.1 * dx;
   b.angle_deg = 31;
   b.width = 2.3 * dx;
   FlawSpec c;
-  c.kind = "polyline";
+  c.kind = FlawKind::Polyline;
   c.points = {{-20.11 * dx, -18.43 * dx}, {-9.07 * dx, -13.29 * dx}, {-3.53 * dx, -20.71 * dx}};
   return {a, b, c};
 }
@@ -73,7 +73,7 @@ TEST(FlawCuts, MillionPointGridIsFast) {
   const double dx = 0.5e-3;
   const int n = 1000;
   FlawSpec f;
-  f.kind = "sinusoid";
+  f.kind = FlawKind::Sinusoid;
   f.length = 0.03;
   f.angle_deg = 45;
   f.width = 0.002;

@@ -22,7 +22,7 @@ Specimen rect(double w, double h) {
 
 FlawSpec straight(double cx, double cy, double len, double deg, double width) {
   FlawSpec f;
-  f.kind = "straight";
+  f.kind = FlawKind::Straight;
   f.center = {cx, cy};
   f.length = len;
   f.angle_deg = deg;
@@ -54,7 +54,7 @@ TEST(Flaws, WideStraightFlawRemovesTheCellCentresOfItsRectangle) {
 
 TEST(Flaws, SinusoidPassesThroughEquation36) {
   FlawSpec f;
-  f.kind = "sinusoid";
+  f.kind = FlawKind::Sinusoid;
   f.center = {3e-3, -2e-3};
   f.length = 30e-3;
   f.angle_deg = 35;
@@ -94,7 +94,7 @@ TEST(Flaws, SinusoidPassesThroughEquation36) {
 
 TEST(Flaws, WidthZeroSinusoidCutsAcrossItsCurveOnly) {
   FlawSpec f;
-  f.kind = "sinusoid";
+  f.kind = FlawKind::Sinusoid;
   f.center = {1e-3, 2e-3};
   f.length = 30e-3;
   f.angle_deg = -20;
@@ -133,14 +133,11 @@ TEST(Flaws, ValidationNamesTheKey) {
   expect_key({straight(0, 0, 0.0, 0, 0)}, sp, "flaw[0].length");
   expect_key({straight(0, 0, 0.01, 0, -1e-3)}, sp, "flaw[0].width");
   FlawSpec poly;
-  poly.kind = "polyline";
+  poly.kind = FlawKind::Polyline;
   poly.points = {{0, 0}};
   expect_key({poly}, sp, "flaw[0].points");
   poly.points = {{0, 0}, {0.05, 0.01}};
   expect_key({poly}, sp, "flaw[0].points");  // leaves at x = 0.04
-  FlawSpec bad;
-  bad.kind = "zigzag";
-  expect_key({bad}, sp, "flaw[0].kind");
   // Close but apart is fine: two parallel cuts 2 mm apart.
   EXPECT_EQ(Flaws::from_specs({straight(0, 0, 0.02, 0, 0), straight(0, 0.002, 0.02, 0, 0)}, sp).size(),
             2u);
@@ -148,7 +145,7 @@ TEST(Flaws, ValidationNamesTheKey) {
 
 TEST(Flaws, WidePolylineRemovesAroundItsMitredPath) {
   FlawSpec f;
-  f.kind = "polyline";
+  f.kind = FlawKind::Polyline;
   f.points = {{-0.01, 0.0}, {0.0, 0.0}, {0.0, 0.01}};
   f.width = 2e-3;
   const auto flaws = Flaws::from_specs({f}, rect(0.08, 0.16));

@@ -14,7 +14,7 @@ struct RockParams {
 
   MaterialSpec spec() const {
     MaterialSpec m;
-    m.model = "rock";
+    m.model = MaterialModel::Rock;
     m.E = E;
     m.ft = ft;
     m.fc = fc;

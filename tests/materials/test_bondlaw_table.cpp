@@ -31,7 +31,7 @@ std::vector<double> fields(const std::string& line) {
 
 TEST(BondLawTable, PmbRows) {
   MaterialSpec m;
-  m.model = "pmb";
+  m.model = MaterialModel::Pmb;
   m.s0 = 1e-3;
   std::ostringstream os;
   write_bondlaw_csv(os, m, -2e-3, 2e-3, 5);
@@ -77,19 +77,11 @@ TEST(BondLawTable, RockRowsAreTheEnvelope) {
 
 TEST(BondLawTable, RejectsBadInput) {
   MaterialSpec m;
-  m.model = "plastic";
   std::ostringstream os;
-  try {
-    write_bondlaw_csv(os, m, 0, 1, 3);
-    ADD_FAILURE();
-  } catch (const CaseError& e) {
-    EXPECT_EQ(e.key(), "material.model");
-  }
-  EXPECT_THROW(default_bondlaw_range(m), CaseError);
-  m.model = "rock";
+  m.model = MaterialModel::Rock;
   m.beta_t = 0.5;
   EXPECT_THROW(write_bondlaw_csv(os, m, 0, 1, 3), CaseError);
-  m.model = "pmb";  // a PMB material's unused rock parameters are not checked
+  m.model = MaterialModel::Pmb;  // a PMB material's unused rock parameters are not checked
   EXPECT_NO_THROW(write_bondlaw_csv(os, m, 0, 1, 3));
   EXPECT_THROW(write_bondlaw_csv(os, m, 0, 1, 0), std::invalid_argument);
 }

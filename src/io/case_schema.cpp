@@ -1,0 +1,478 @@
+#include "io/case_schema.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/errors.hpp"
+#include "materials/rock.hpp"
+
+namespace pdp {
+
+bool Range::contains(double v) const {
+  return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::string Range::text(const std::string& unit) const {
+  const std::string u = unit.empty() || unit == "-" ? "" : " " + unit;
+  if (lo == -kInf && hi == kInf) return "a finite number" + u;
+  if (hi == kInf) return fmt::format("{} {:g}{}", lo_open ? ">" : ">=", lo, u);
+  if (lo == -kInf) return fmt::format("{} {:g}{}", hi_open ? "<" : "<=", hi, u);
+  return fmt::format("in {}{:g}, {:g}{}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]", u);
+}
+
+template <class T>
+std::string KeyDef<T>::section() const {
+  const auto dot = name.find('.');
+  return dot == std::string::npos ? "" : name.substr(0, dot);
+}
+template <class T>
+std::string KeyDef<T>::leaf() const {
+  const auto dot = name.find('.');
+  return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+template <class T>
+std::string KeyDef<T>::allowed() const {
+  switch (type) {
+    case KeyType::Number: return range.text(unit);
+    case KeyType::Integer:
+      if (range.hi == Range::kInf) return fmt::format("an integer >= {:g}", range.lo);
+      return fmt::format("an integer in [{:.0f}, {:.0f}]", range.lo, range.hi);
+    case KeyType::Boolean: return "true or false";
+    case KeyType::String: return "a string";
+    case KeyType::Choice: return fmt::format("one of \"{}\"", fmt::join(choices, "\", \""));
+    case KeyType::FieldList:
+      return fmt::format("a list of \"{}\"", fmt::join(choices, "\", \""));
+    case KeyType::Point: return "a point [x, y] (m)";
+    case KeyType::PointList: return "at least two points [[x, y], ...] (m)";
+  }
+  return "";
+}
+template struct KeyDef<Case>;
+template struct KeyDef<FlawSpec>;
+
+namespace {
+
+constexpr double kInf = Range::kInf;
+
+template <class T>
+KeyDef<T> key(std::string name, KeyType type, std::string unit, Range range,
+              std::vector<std::string> choices, std::string help) {
+  KeyDef<T> k;
+  k.name = std::move(name);
+  k.type = type;
+  k.unit = std::move(unit);
+  k.range = range;
+  k.choices = std::move(choices);
+  k.help = std::move(help);
+  return k;
+}
+
+// Builders: `ref` returns the member the key stands for.
+template <class T, class Ref>
+KeyDef<T> number(std::string name, std::string unit, Range range, std::string help, Ref ref) {
+  auto k = key<T>(std::move(name), KeyType::Number, std::move(unit), range, {}, std::move(help));
+  k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<double>(v); };
+  k.get = [ref](const T& t) { return KeyValue(double(ref(const_cast<T&>(t)))); };
+  return k;
+}
+template <class T, class Ref>
+KeyDef<T> integer(std::string name, std::string unit, double lo, double hi, std::string help,
+                  Ref ref) {
+  auto k = key<T>(std::move(name), KeyType::Integer, std::move(unit), Range{lo, hi}, {},
+              std::move(help));
+  k.set = [ref](T& t, const KeyValue& v) { ref(t) = int(std::get<std::int64_t>(v)); };
+  k.get = [ref](const T& t) { return KeyValue(std::int64_t(ref(const_cast<T&>(t)))); };
+  return k;
+}
+template <class T, class Ref>
+KeyDef<T> boolean(std::string name, std::string help, Ref ref) {
+  auto k = key<T>(std::move(name), KeyType::Boolean, "-", {}, {}, std::move(help));
+  k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<bool>(v); };
+  k.get = [ref](const T& t) { return KeyValue(bool(ref(const_cast<T&>(t)))); };
+  return k;
+}
+template <class T, class Ref>
+KeyDef<T> string(std::string name, std::string help, Ref ref) {
+  auto k = key<T>(std::move(name), KeyType::String, "-", {}, {}, std::move(help));
+  k.set = [ref](T& t, const KeyValue& v) { ref(t) = std::get<std::string>(v); };
+  k.get = [ref](const T& t) { return KeyValue(std::string(ref(const_cast<T&>(t)))); };
+  return k;
+}
+template <class E, class T, class Ref>
+KeyDef<T> choice(std::string name, std::string help, Ref ref) {
+  auto k = key<T>(std::move(name), KeyType::Choice, "-", {}, names_of<E>(), std::move(help));
+  k.set = [ref](T& t, const KeyValue& v) { ref(t) = *enum_named<E>(std::get<std::string>(v)); };
+  k.get = [ref](const T& t) { return KeyValue(name_of<E>(ref(const_cast<T&>(t)))); };
+  return k;
+}
+
+template <class T>
+KeyDef<T> with_default(KeyDef<T> k, std::string text) {
+  k.default_text = std::move(text);
+  return k;
+}
+
+std::vector<KeyDef<Case>> make_case_keys() {
+  using C = Case;
+  const Range size{0, 100, true};
+  const Range gamma{0.01, 1, false, true}, beta{1, 100, true};
+  std::vector<KeyDef<C>> k;
+  k.push_back(with_default(
+      string<C>("name", "names the run folder `runs/<name>` and the images; letters, digits, "
+                        "`-_.`, not only dots",
+                [](C& c) -> auto& { return c.name; }),
+      "the file's name"));
+  k.push_back(number<C>("specimen.width", "m", size, "the rectangle's width",
+                        [](C& c) -> auto& { return c.specimen.width; }));
+  k.push_back(number<C>("specimen.height", "m", size, "the rectangle's height",
+                        [](C& c) -> auto& { return c.specimen.height; }));
+  k.push_back(number<C>("specimen.thickness", "m", size,
+                        "plane-stress thickness h (the paper gives none)",
+                        [](C& c) -> auto& { return c.specimen.thickness; }));
+  k.push_back(with_default(
+      string<C>("specimen.geo",
+                "a gmsh .geo/.msh outline instead of the rectangle (path relative to the case "
+                "file); width and height are then ignored",
+                [](C& c) -> auto& { return c.specimen.geo; }),
+      "none"));
+  k.push_back(choice<GridKind, C>("grid.kind",
+                                  "cell centres of a square grid (stencil families) or gmsh "
+                                  "element centroids",
+                                  [](C& c) -> auto& { return c.grid.kind; }));
+  k.push_back(number<C>("grid.dx", "m", Range{1e-6, 25}, "grid spacing",
+                        [](C& c) -> auto& { return c.grid.dx; }));
+  k.push_back(integer<C>("grid.m", "-", 1, 10, "horizon delta = m dx",
+                         [](C& c) -> auto& { return c.grid.m; }));
+  k.push_back(choice<MaterialModel, C>(
+      "material.model", "bond law: PMB (Eq. 7) or the paper's rock-like law (Eqs. 9-19)",
+      [](C& c) -> auto& { return c.material.model; }));
+  k.push_back(number<C>("material.E", "Pa", Range{1e3, 1e13, true}, "Young's modulus",
+                        [](C& c) -> auto& { return c.material.E; }));
+  k.push_back(with_default(
+      number<C>("material.nu", "-", Range{0, 0.5, true, true},
+                "enters the micromodulus only (Eq. 6); bond-based PD in 2D is fixed at 1/3, a "
+                "warning says so when nu is far from it",
+                [](C& c) -> auto& { return c.material.nu; }),
+      "1/3"));
+  k.push_back(number<C>("material.density", "kg/m^3", Range{1, 1e5},
+                        "mass density (explicit dynamics)",
+                        [](C& c) -> auto& { return c.material.density; }));
+  k.push_back(number<C>("material.s0", "-", Range{0, 1, true, true}, "PMB critical stretch",
+                        [](C& c) -> auto& { return c.material.s0; }));
+  k.push_back(number<C>("material.ft", "Pa", Range{1e3, 1e10},
+                        "uniaxial tensile strength (rock): s2t = ft/E",
+                        [](C& c) -> auto& { return c.material.ft; }));
+  k.push_back(number<C>("material.fc", "Pa", Range{1e3, 1e10},
+                        "uniaxial compressive strength, positive (rock): s2c = -fc/E",
+                        [](C& c) -> auto& { return c.material.fc; }));
+  k.push_back(number<C>("material.gamma_t", "-", gamma, "end of the linear band: s1t = gamma_t s2t",
+                        [](C& c) -> auto& { return c.material.gamma_t; }));
+  k.push_back(number<C>("material.beta_t", "-", beta, "tensile fracture stretch st = beta_t s2t",
+                        [](C& c) -> auto& { return c.material.beta_t; }));
+  k.push_back(number<C>("material.gamma_c", "-", gamma, "end of the linear band: s1c = gamma_c s2c",
+                        [](C& c) -> auto& { return c.material.gamma_c; }));
+  k.push_back(number<C>("material.beta_c", "-", beta,
+                        "compressive fracture stretch sc = beta_c s2c",
+                        [](C& c) -> auto& { return c.material.beta_c; }));
+  k.push_back(choice<History, C>("material.history",
+                                 "rock law: secant unloading with per-sign envelopes, or damage "
+                                 "from the current stretch only (docs/model.md §3.2)",
+                                 [](C& c) -> auto& { return c.material.history; }));
+  k.push_back(choice<LoadingKind, C>("loading.kind",
+                                     "boundary layers moved top and bottom, or edge tractions",
+                                     [](C& c) -> auto& { return c.loading.kind; }));
+  k.push_back(number<C>("loading.rate", "m per step (ADR), m/s (explicit)", Range{-1, 1},
+                        "speed of each layer; negative closes the gap (compression)",
+                        [](C& c) -> auto& { return c.loading.rate; }));
+  k.push_back(integer<C>("loading.layers", "rows", 1, 20,
+                         "rows of virtual boundary points above and below the specimen",
+                         [](C& c) -> auto& { return c.loading.layers; }));
+  k.push_back(choice<Lateral, C>("loading.lateral",
+                                 "layer x displacement integrated, or held at 0 (rough platens)",
+                                 [](C& c) -> auto& { return c.loading.lateral; }));
+  k.push_back(number<C>("loading.sigma_x", "Pa", Range{-1e10, 1e10},
+                        "traction on the left and right edges, tension positive, as a body force "
+                        "sigma/dx on the outermost points",
+                        [](C& c) -> auto& { return c.loading.sigma_x; }));
+  k.push_back(number<C>("loading.sigma_y", "Pa", Range{-1e10, 1e10},
+                        "traction on the top and bottom edges, tension positive",
+                        [](C& c) -> auto& { return c.loading.sigma_y; }));
+  k.push_back(number<C>("loading.ramp_steps", "steps", Range{0, 1e9},
+                        "tractions grow linearly over this many steps (0: applied at once)",
+                        [](C& c) -> auto& { return c.loading.ramp_steps; }));
+  k.push_back(choice<SolverKind, C>("solver.kind",
+                                    "adaptive dynamic relaxation or velocity Verlet",
+                                    [](C& c) -> auto& { return c.solver.kind; }));
+  k.push_back(integer<C>("solver.steps", "-", 1, 1e9, "load steps",
+                         [](C& c) -> auto& { return c.solver.steps; }));
+  k.push_back(with_default(
+      number<C>("solver.dt", "- (ADR), s (explicit)", Range{0, 1e6},
+                "time step; explicit 0 means 0.8 x the stable step; an explicit dt above the "
+                "stable step is refused with both numbers",
+                [](C& c) -> auto& { return c.solver.dt; }),
+      "1 (ADR), 0 (explicit)"));
+  k.push_back(integer<C>("solver.iterations_per_step", "-", 1, 1e6,
+                         "ADR iterations per load increment (the paper: 1), an upper bound when "
+                         "`tolerance` is set",
+                         [](C& c) -> auto& { return c.solver.iterations_per_step; }));
+  k.push_back(number<C>("solver.tolerance", "-", Range{0, 1, false, true},
+                        "ADR: stop iterating an increment when the residual (free-DOF force norm "
+                        "over the loaded-DOF force norm) falls below it",
+                        [](C& c) -> auto& { return c.solver.tolerance; }));
+  k.push_back(boolean<C>("solver.surface_correction",
+                         "energy-method surface correction (docs/model.md §5)",
+                         [](C& c) -> auto& { return c.solver.surface_correction; }));
+  k.push_back(integer<C>("output.every", "steps", 0, 1e9,
+                         "a frame every this many steps (0: the final frame only); the final "
+                         "step always writes one",
+                         [](C& c) -> auto& { return c.output.every; }));
+  {
+    auto f = key<C>("output.fields", KeyType::FieldList, "-", {}, names_of<OutputField>(),
+                "point fields of the frames; fields not asked for are not computed");
+    f.set = [](C& c, const KeyValue& v) {
+      c.output.fields = {};
+      for (const auto& s : std::get<std::vector<std::string>>(v))
+        c.output.fields.add(*enum_named<OutputField>(s));
+    };
+    f.get = [](const C& c) {
+      std::vector<std::string> names;
+      for (int i = 0; i < kOutputFields; ++i)
+        if (c.output.has(OutputField(i))) names.push_back(name_of(OutputField(i)));
+      return KeyValue(names);
+    };
+    k.push_back(f);
+  }
+  k.push_back(number<C>("output.checkpoint_minutes", "min", Range{0, 1e6, true},
+                        "wall-clock minutes between checkpoints of a running case",
+                        [](C& c) -> auto& { return c.output.checkpoint_minutes; }));
+  return k;
+}
+
+std::vector<KeyDef<FlawSpec>> make_flaw_keys() {
+  using F = FlawSpec;
+  const std::vector<FlawKind> placed = {FlawKind::Straight, FlawKind::Sinusoid};
+  std::vector<KeyDef<F>> k;
+  k.push_back(choice<FlawKind, F>("flaw.kind",
+                                  "a segment, the non-straight flaw of Eq. 36, or a polyline",
+                                  [](F& f) -> auto& { return f.kind; }));
+  {
+    auto c = key<F>("flaw.center", KeyType::Point, "m", {}, {}, "flaw centre, inside the specimen");
+    c.kinds = placed;
+    c.set = [](F& f, const KeyValue& v) { f.center = std::get<Point>(v); };
+    c.get = [](const F& f) { return KeyValue(f.center); };
+    k.push_back(c);
+  }
+  auto length = number<F>("flaw.length", "m", Range{0, 100, true}, "flaw length L",
+                          [](F& f) -> auto& { return f.length; });
+  length.kinds = placed;
+  length.required = true;
+  k.push_back(length);
+  auto angle = number<F>("flaw.angle_deg", "deg", Range{-360, 360},
+                         "from the x axis, counter-clockwise",
+                         [](F& f) -> auto& { return f.angle_deg; });
+  angle.kinds = placed;
+  k.push_back(angle);
+  k.push_back(number<F>("flaw.width", "m", Range{0, 100},
+                        "0: a cut that breaks the bonds crossing it; > 0: the points inside are "
+                        "removed too",
+                        [](F& f) -> auto& { return f.width; }));
+  {
+    auto p = key<F>("flaw.points", KeyType::PointList, "m", {}, {}, "vertices [[x, y], ...]");
+    p.kinds = {FlawKind::Polyline};
+    p.required = true;
+    p.set = [](F& f, const KeyValue& v) { f.points = std::get<std::vector<Point>>(v); };
+    p.get = [](const F& f) { return KeyValue(f.points); };
+    k.push_back(p);
+  }
+  return k;
+}
+
+// A run folder is runs/<name>: the name must be one plain path component.
+void check_name(const Case& c) {
+  const std::string& n = c.name;
+  const bool only_dots = std::all_of(n.begin(), n.end(), [](char ch) { return ch == '.'; });
+  bool safe = !n.empty() && !only_dots && n.size() <= 200;
+  for (char ch : n)
+    safe = safe && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ||
+                    ch == '.');
+  if (!safe)
+    throw CaseError("name", fmt::format("must be one folder name of letters, digits, '-', '_' "
+                                        "and '.' (not only dots, at most 200), got \"{}\"",
+                                        n));
+}
+
+std::vector<CaseRule> make_rules() {
+  std::vector<CaseRule> r;
+  r.push_back({"`name` (given, or the file's name) is one folder name: letters, digits, `-_.`, "
+               "not empty and not only dots",
+               check_name});
+  r.push_back({"`specimen.geo` names an existing file (relative to the case file)",
+               [](const Case& c) {
+                 if (c.specimen.geo.empty()) return;
+                 const auto dir = c.source.empty() ? std::filesystem::path(".")
+                                                   : c.source.parent_path();
+                 const auto path = dir / c.specimen.geo;
+                 if (!std::filesystem::is_regular_file(path))
+                   throw CaseError("specimen.geo",
+                                   "names a file that does not exist: " + path.string());
+               }});
+  r.push_back({"`grid.dx` <= min(`specimen.width`, `specimen.height`) / 4 (rectangles)",
+               [](const Case& c) {
+                 if (!c.specimen.geo.empty()) return;
+                 const double most = std::min(c.specimen.width, c.specimen.height) / 4;
+                 if (c.grid.dx > most)
+                   throw CaseError("grid.dx",
+                                   fmt::format("must be <= {:g} m (a quarter of the specimen's "
+                                               "smaller side), got {:g}",
+                                               most, c.grid.dx));
+               }});
+  r.push_back({"abs(`loading.rate`) <= `grid.dx` for displacement loading", [](const Case& c) {
+                 if (c.loading.kind != LoadingKind::Displacement) return;
+                 if (std::abs(c.loading.rate) > c.grid.dx)
+                   throw CaseError("loading.rate",
+                                   fmt::format("must be within +-{:g} (grid.dx: a layer moves "
+                                               "at most one spacing per step), got {:g}",
+                                               c.grid.dx, c.loading.rate));
+               }});
+  r.push_back({"`grid.kind = \"mesh\"` needs `loading.kind = \"traction\"` (boundary layers are "
+               "rows of the uniform grid)",
+               [](const Case& c) {
+                 if (c.grid.kind == GridKind::Mesh && c.loading.kind != LoadingKind::Traction)
+                   throw CaseError("grid.kind",
+                                   "\"mesh\" supports loading.kind = \"traction\" only: boundary "
+                                   "layers are rows of the uniform grid");
+               }});
+  r.push_back({"`solver.dt` > 0 for ADR (0 is the explicit solver's \"choose\")",
+               [](const Case& c) {
+                 if (c.solver.kind == SolverKind::Adr && !(c.solver.dt > 0))
+                   throw CaseError("solver.dt", fmt::format("must be > 0 (pseudo time step) for "
+                                                            "solver.kind = \"adr\", got {:g}",
+                                                            c.solver.dt));
+               }});
+  r.push_back({"rock law: gamma + beta > 2 for each sign, the law's slope just past s1 at most "
+               "the elastic c (e.g. gamma 0.8 with beta 1.5 is refused), and the fracture "
+               "stretches beta ft/E and beta fc/E below 1",
+               [](const Case& c) {
+                 const MaterialSpec& m = c.material;
+                 if (m.model != MaterialModel::Rock) return;
+                 const RockEnvelope env(m);  // throws for the shape rules
+                 if (env.st >= 1.0)
+                   throw CaseError("material.beta_t",
+                                   fmt::format("beta_t * ft / E must be below 1 (a bond "
+                                               "stretched to twice its length), got {:g}",
+                                               env.st));
+                 if (env.sc <= -1.0)
+                   throw CaseError("material.beta_c",
+                                   fmt::format("beta_c * fc / E must be below 1 (a bond "
+                                               "squeezed to nothing), got {:g}",
+                                               -env.sc));
+               }});
+  r.push_back({"each `[[flaw]]` has `length` (straight, sinusoid) or `points` (polyline), and "
+               "only the keys of its kind",
+               [](const Case&) {}});  // checked by the parser, which sees which keys are given
+  return r;
+}
+
+std::string doc_value(const KeyValue& v) {
+  struct V {
+    std::string operator()(double d) const { return fmt::format("{:.6g}", d); }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(const std::string& s) const { return "`\"" + s + "\"`"; }
+    std::string operator()(const std::vector<std::string>& l) const {
+      return fmt::format("{}", fmt::join(l, ", "));
+    }
+    std::string operator()(const Point& p) const { return fmt::format("[{:g}, {:g}]", p[0], p[1]); }
+    std::string operator()(const std::vector<Point>&) const { return "-"; }
+  };
+  return std::visit(V{}, v);
+}
+
+template <class T>
+std::string doc_row(const KeyDef<T>& k, const std::string& def) {
+  std::string allowed = k.allowed();
+  if (k.type == KeyType::Choice || k.type == KeyType::FieldList) {
+    allowed.clear();
+    for (const auto& c : k.choices) allowed += (allowed.empty() ? "`\"" : ", `\"") + c + "\"`";
+  }
+  std::string help = k.help;
+  if (!k.kinds.empty()) {
+    std::vector<std::string> kinds;
+    for (auto f : k.kinds) kinds.push_back(name_of(f));
+    help += fmt::format(" ({} only)", fmt::join(kinds, ", "));
+  }
+  return fmt::format("| `{}` | {} | {} | {} | {} |\n", k.leaf(), k.unit, def, allowed, help);
+}
+
+}  // namespace
+
+const std::vector<KeyDef<Case>>& case_keys() {
+  static const std::vector<KeyDef<Case>> keys = make_case_keys();
+  return keys;
+}
+
+const std::vector<KeyDef<FlawSpec>>& flaw_keys() {
+  static const std::vector<KeyDef<FlawSpec>> keys = make_flaw_keys();
+  return keys;
+}
+
+const KeyDef<Case>* find_case_key(std::string_view dotted) {
+  for (const auto& k : case_keys())
+    if (k.name == dotted) return &k;
+  return nullptr;
+}
+
+const std::vector<std::string>& case_sections() {
+  static const std::vector<std::string> s = {"specimen", "grid",   "material",
+                                             "loading",  "solver", "output"};
+  return s;
+}
+
+const std::vector<CaseRule>& case_rules() {
+  static const std::vector<CaseRule> rules = make_rules();
+  return rules;
+}
+
+void check_case_rules(const Case& c) {
+  for (const auto& r : case_rules()) r.check(c);
+}
+
+std::string keys_markdown() {
+  std::string t = "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  const Case defaults;
+  std::string section = "";
+  for (const auto& k : case_keys()) {
+    if (k.section() != section) {
+      section = k.section();
+      t += fmt::format("| **[{}]** | | | | |\n", section);
+    }
+    t += doc_row(k, k.default_text.empty() ? doc_value(k.get(defaults)) : k.default_text);
+  }
+  t += "| **[[flaw]]** | | | | one table per flaw, see `paper/FLAWS.md` |\n";
+  const FlawSpec flaw;
+  for (const auto& k : flaw_keys())
+    t += doc_row(k, k.required ? "*required*" : doc_value(k.get(flaw)));
+  t += "\nRules between keys, checked once every default is filled in:\n\n";
+  for (const auto& r : case_rules()) t += "- " + r.text + "\n";
+  return t;
+}
+
+std::string keys_text() {
+  std::string t;
+  const Case defaults;
+  auto row = [&](const auto& k, const std::string& def) {
+    t += fmt::format("{:<28} {:<10} default {:<14} {}\n", k.name, k.unit, def, k.allowed());
+  };
+  for (const auto& k : case_keys())
+    row(k, k.default_text.empty() ? doc_value(k.get(defaults)) : k.default_text);
+  const FlawSpec flaw;
+  for (const auto& k : flaw_keys()) row(k, k.required ? "required" : doc_value(k.get(flaw)));
+  return t;
+}
+
+}  // namespace pdp
