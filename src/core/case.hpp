@@ -43,12 +43,14 @@ struct SpecimenSpec {
   double height = 0.16;    // m
   double thickness = 1.0;  // m
   std::string geo;         // path relative to the case file; empty = rectangle
+  bool operator==(const SpecimenSpec&) const = default;
 };
 
 struct GridSpec {
   GridKind kind = GridKind::Uniform;
   double dx = 0.5e-3;            // m
   int m = 4;                     // horizon = m * dx
+  bool operator==(const GridSpec&) const = default;
 };
 
 struct MaterialSpec {
@@ -66,6 +68,7 @@ struct MaterialSpec {
   double gamma_c = 0.8;
   double beta_c = 7.0;
   History history = History::Irreversible;
+  bool operator==(const MaterialSpec&) const = default;
 };
 
 struct LoadingSpec {
@@ -76,6 +79,7 @@ struct LoadingSpec {
   double sigma_x = 0.0;               // Pa, traction on left/right edges, tension positive
   double sigma_y = 0.0;               // Pa, traction on top/bottom edges
   double ramp_steps = 0;              // traction ramps linearly over this many steps (0 = at once)
+  bool operator==(const LoadingSpec&) const = default;
 };
 
 struct SolverSpec {
@@ -85,6 +89,7 @@ struct SolverSpec {
   int iterations_per_step = 1;   // ADR iterations per load increment (upper bound with tolerance)
   double tolerance = 0.0;        // ADR: stop iterating an increment when |F|/|F_ref| < tolerance
   bool surface_correction = true;
+  bool operator==(const SolverSpec&) const = default;
 };
 
 struct OutputSpec {
@@ -93,6 +98,7 @@ struct OutputSpec {
                       OutputField::Displacement};
   double checkpoint_minutes = 5;  // wall-clock minutes between checkpoints
   bool has(OutputField f) const { return fields.has(f); }
+  bool operator==(const OutputSpec&) const = default;
 };
 
 // One pre-existing flaw (MODEL.md 8). Coordinates from the specimen centre, metres.
@@ -103,6 +109,7 @@ struct FlawSpec {
   double angle_deg = 0.0;  // from the x axis, counter-clockwise
   double width = 0.0;      // 0 = a cut with no thickness
   std::vector<std::array<double, 2>> points;  // polyline vertices
+  bool operator==(const FlawSpec&) const = default;
 };
 
 struct Case {
@@ -116,6 +123,7 @@ struct Case {
   OutputSpec output;
   std::vector<FlawSpec> flaws;
 
+  bool operator==(const Case&) const = default;
   double horizon() const { return grid.m * grid.dx; }
 };
 

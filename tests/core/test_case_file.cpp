@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "core/build_body.hpp"
 #include "io/case_toml.hpp"
@@ -87,6 +88,84 @@ TEST(ShippedCases, AllLoadAndTheirGeometryIsValid) {
   }
   EXPECT_GE(files, 18);        // 4 of 3, 2 of 4.1, 7 of 4.2, 4 of 4.3, 2 verification
   EXPECT_EQ(with_flaws, 16);   // every case of 3, 4.2 and 4.3, and disc-mesh
+}
+
+}  // namespace pdp
+
+namespace pdp {
+namespace {
+
+std::string set_error(const std::string& text, const std::vector<std::string>& sets) {
+  try {
+    parse_case(text, "base.toml", sets);
+  } catch (const CaseFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// Every shipped case, written back as its resolved case, reads back as the same Case.
+TEST(CaseFile, EveryShippedCaseRoundTripsExactly) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(PDP_SOURCE_DIR "/cases")) {
+    if (e.path().extension() != ".toml") continue;
+    const Case a = load_case(e.path());
+    Case b = parse_case(to_toml(a), e.path());  // same folder: a gmsh outline resolves alike
+    EXPECT_EQ(b, a) << e.path();
+    EXPECT_EQ(to_toml(b), to_toml(a)) << e.path();
+  }
+}
+
+// Rules between keys are checked after defaults are filled in: a file that loads writes a
+// case.toml that loads too (before, a default dx above a quarter of a small specimen passed
+// and the written case was refused on --resume).
+TEST(CaseFile, RulesHoldForDefaultsToo) {
+  expect_has(error_of("[specimen]\nwidth = 0.001\nheight = 0.002\n"),
+             "grid.dx: must be <= 0.00025 m (a quarter of the specimen's smaller side), got 0.0005");
+  expect_has(error_of("[grid]\ndx = 1e-6\n[loading]\nrate = -2e-6\n"),
+             "loading.rate: must be within +-1e-06");
+  expect_has(error_of("[loading]\nrate = -2e-6\n[grid]\ndx = 1e-6\n"), "loading.rate");
+  // Traction loading does not use the rate, so it is not held to dx.
+  EXPECT_NO_THROW(parse_case("[grid]\ndx = 1e-6\n[specimen]\nwidth = 1e-4\nheight = 1e-4\n"
+                             "[loading]\nkind = \"traction\"\nrate = -2e-6\n",
+                             "ok.toml"));
+  for (const char* text : {"[specimen]\nwidth = 0.004\nheight = 0.004\n[grid]\ndx = 1e-3\n",
+                           "[grid]\ndx = 1e-6\n[specimen]\nwidth = 1e-5\nheight = 1e-5\n",
+                           "[solver]\nkind = \"explicit\"\n",
+                           "[grid]\nkind = \"mesh\"\n"}) {
+    Case c;
+    try {
+      c = parse_case(text, "t.toml");
+    } catch (const CaseFileError&) {
+      continue;  // refused up front: fine
+    }
+    EXPECT_NO_THROW(parse_case(to_toml(c), "t.toml")) << text;
+  }
+}
+
+TEST(CaseFile, SetOverridesAreValidatedAndNamed) {
+  const std::string base = "[material]\nmodel = \"rock\"\n";
+  const Case c = parse_case(base, "base.toml", {"grid.dx=2e-3", "material.model=pmb",
+                                                "solver.kind=\"explicit\"", "name=over"});
+  EXPECT_EQ(c.grid.dx, 2e-3);
+  EXPECT_EQ(c.material.model, MaterialModel::Pmb);
+  EXPECT_EQ(c.solver.kind, SolverKind::Explicit);
+  EXPECT_EQ(c.solver.dt, 0.0);  // the explicit default, filled in after the override
+  EXPECT_EQ(c.name, "over");
+  auto msg = set_error(base, {"material.E=-5"});
+  expect_has(msg, "base.toml: --set material.E=-5: material.E: must be in (1000, 1e+13] Pa");
+  expect_has(set_error(base, {"grid.m=4.5"}), "--set grid.m=4.5: grid.m: must be an integer");
+  expect_has(set_error(base, {"grid.kind=hex"}), "--set grid.kind=hex: grid.kind: must be one of");
+  expect_has(set_error(base, {"material.E=abc"}), "material.E: must be a number");
+  expect_has(set_error(base, {"grid.dx=0.05"}), "--set grid.dx=0.05: grid.dx: must be <= 0.02");
+  expect_has(set_error(base, {"grid.mm=3"}), "--set grid.mm=3: grid.mm: unknown key");
+  expect_has(set_error(base, {"flaw.length=3"}), "[[flaw]] keys cannot be set");
+  expect_has(set_error(base, {"material.E"}), "--set material.E: expected KEY=VALUE");
+  // The last --set of a key wins; the resolved case keeps it.
+  const Case d = parse_case(base, "base.toml", {"grid.m=2", "grid.m=3"});
+  EXPECT_EQ(d.grid.m, 3);
+  EXPECT_EQ(parse_case(to_toml(d), "again.toml").grid.m, 3);
 }
 
 }  // namespace pdp
