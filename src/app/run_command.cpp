@@ -182,7 +182,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
 
   const Timings& tm = sim->timings();
   const double solve_s = tm.force_s + tm.update_s;
-  const Peak peak = find_peak(rows);
+  const Peak peak = find_peak(rows, sim->load().sense());
   nlohmann::ordered_json j;
   j["case"] = kase.name;
   j["status"] = stopped ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")" : "finished";
@@ -201,6 +201,9 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["stable_dt_s"] = sim->explicit_stable_dt();
   j["dt"] = kase.solver.dt;
   j["dt_unit"] = kase.solver.kind == SolverKind::Explicit ? "s" : "pseudo step (ADR)";
+  // response.csv's convention, stated: the peak is the extreme in the load's sense.
+  j["stress_sign"] = "compression positive";
+  j["load_sense"] = sim->load().sense() == Sense::Compression ? "compression" : "tension";
   j["peak_stress_MPa"] = peak.stress_MPa;
   j["peak_strain"] = peak.strain;
   j["peak_step"] = peak.step;

@@ -10,6 +10,7 @@
 // coef and the laws' histories are indexed by b in both.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -57,6 +58,8 @@ struct Body {
   // (MODEL.md 7): 0 inside; on the uniform grid +-1 per side of the cell facing outside.
   std::vector<double> edge_nx, edge_ny;
   std::int64_t prebroken = 0;          // directed bonds cut by flaws at the start
+  // The outline's bounding box (xmin, xmax, ymin, ymax), m: the extents loads measure by.
+  std::array<double, 4> outline_box{};
 
   bool is_mesh() const { return csr.has_value(); }
   std::int64_t n() const { return std::int64_t(x.size()); }

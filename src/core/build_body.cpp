@@ -195,6 +195,7 @@ Body build_body(const Case& kase, const geometry::Specimen& specimen,
                 const geometry::Flaws& flaws) {
   Body body;
   set_constants(body, kase);
+  body.outline_box = specimen.bbox();
   if (kase.grid.kind == GridKind::Mesh)
     build_mesh(body, kase, specimen, flaws);
   else

@@ -37,10 +37,12 @@ std::vector<StepRecord> read_response_csv(const std::filesystem::path& file, int
   return rows;
 }
 
-Peak find_peak(const std::vector<StepRecord>& rows) {
+Peak find_peak(const std::vector<StepRecord>& rows, Sense sense) {
+  const double sign = sense == Sense::Compression ? 1.0 : -1.0;
   Peak p;
   for (const auto& r : rows)
-    if (r.axial_stress * 1e-6 > p.stress_MPa) p = {r.axial_stress * 1e-6, r.axial_strain, r.step};
+    if (sign * r.axial_stress * 1e-6 > sign * p.stress_MPa)
+      p = {r.axial_stress * 1e-6, r.axial_strain, r.step};
   return p;
 }
 

@@ -18,7 +18,9 @@ struct Peak {
   double stress_MPa = 0, strain = 0;
   int step = 0;
 };
-// The largest axial stress (compression positive) and where it occurred.
-Peak find_peak(const std::vector<StepRecord>& rows);
+// The peak of the axial stress in the load's sense: the largest value (response.csv's sign,
+// compression positive) for a compressive load, the most negative for a tensile one; the
+// stress and strain keep response.csv's sign. 0 at step 0 when no row passes zero that way.
+Peak find_peak(const std::vector<StepRecord>& rows, Sense sense);
 
 }  // namespace pdp

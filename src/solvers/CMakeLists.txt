@@ -1,1 +1,2 @@
-target_sources(pdp_core PRIVATE boundary.cpp force_model.cpp explicit.cpp adr.cpp simulation.cpp)
+target_sources(pdp_core PRIVATE loads/load.cpp loads/displacement_layers.cpp
+  loads/edge_traction.cpp force_model.cpp explicit.cpp adr.cpp simulation.cpp)

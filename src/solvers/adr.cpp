@@ -17,9 +17,9 @@ constexpr double kMaxDamping = 1.9;
 constexpr std::int64_t kMeshBlock = 4096;
 }
 
-AdrIntegrator::AdrIntegrator(const Body& body, const Boundary& boundary, double dt)
+AdrIntegrator::AdrIntegrator(const Body& body, const Load& load, double dt)
     : body_(body),
-      boundary_(boundary),
+      load_(load),
       dt_(dt),
       lambda_(fictitious_density(body, dt)),
       fpx_(body.n(), 0.0),
@@ -39,8 +39,8 @@ IterationStats AdrIntegrator::iterate(Fields& f, ForceModel& forces) {
   st.broken = forces.compute(f);
   st.force_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const auto& mx = boundary_.free_x();
-  const auto& my = boundary_.free_y();
+  const auto& mx = load_.free_x();
+  const auto& my = load_.free_y();
   const double inv_lambda = 1.0 / lambda_;
   const double dt = dt_;
 

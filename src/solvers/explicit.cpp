@@ -6,9 +6,9 @@
 
 namespace pdp {
 
-ExplicitIntegrator::ExplicitIntegrator(const Body& body, const Boundary& boundary,
-                                       double density, double dt)
-    : body_(body), boundary_(boundary), inv_rho_(1.0 / density), dt_(dt) {}
+ExplicitIntegrator::ExplicitIntegrator(const Body& body, const Load& load, double density,
+                                       double dt)
+    : body_(body), load_(load), inv_rho_(1.0 / density), dt_(dt) {}
 
 double ExplicitIntegrator::stable_dt(const Body& body, double density) {
   const std::int64_t n = body.n();
@@ -28,8 +28,8 @@ void ExplicitIntegrator::start(Fields& f, ForceModel& forces) { evaluate(f, forc
 
 void ExplicitIntegrator::half_kick(Fields& f) const {
   const double h = 0.5 * dt_ * inv_rho_;
-  const auto& mx = boundary_.free_x();
-  const auto& my = boundary_.free_y();
+  const auto& mx = load_.free_x();
+  const auto& my = load_.free_y();
   const std::int64_t n = body_.n();
 #pragma omp parallel for simd schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -39,8 +39,8 @@ void ExplicitIntegrator::half_kick(Fields& f) const {
 }
 
 void ExplicitIntegrator::drift(Fields& f) const {
-  const auto& mx = boundary_.free_x();
-  const auto& my = boundary_.free_y();
+  const auto& mx = load_.free_x();
+  const auto& my = load_.free_y();
   const std::int64_t n = body_.n();
 #pragma omp parallel for simd schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {

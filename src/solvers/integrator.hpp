@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/body.hpp"
-#include "solvers/boundary.hpp"
+#include "solvers/loads/load.hpp"
 #include "solvers/force_model.hpp"
 
 namespace pdp {
@@ -20,15 +20,15 @@ struct IterationStats {
 // Velocity Verlet / central difference (Eqs. 34-35), rho a = f + b.
 class ExplicitIntegrator {
  public:
-  ExplicitIntegrator(const Body& body, const Boundary& boundary, double density, double dt);
+  ExplicitIntegrator(const Body& body, const Load& load, double density, double dt);
   // Largest stable step for bond-based PD (Silling & Askari 2005):
   // dt < sqrt(2 rho / sum_j (c / |xi_j|) V_j beta_ij), minimised over the points.
   static double stable_dt(const Body& body, double density);
   // Forces at the initial state, before the first step.
   void start(Fields& f, ForceModel& forces);
-  // Advances by dt; the boundary must already be prescribed at the new time by `load`.
-  template <class Load>
-  IterationStats step(Fields& f, ForceModel& forces, Load&& load);
+  // Advances by dt; `apply_load` imposes the load at the new time.
+  template <class ApplyLoad>
+  IterationStats step(Fields& f, ForceModel& forces, ApplyLoad&& apply_load);
 
   double dt() const { return dt_; }
 
@@ -37,7 +37,7 @@ class ExplicitIntegrator {
   void drift(Fields& f) const;
   IterationStats evaluate(Fields& f, ForceModel& forces) const;
   const Body& body_;
-  const Boundary& boundary_;
+  const Load& load_;
   double inv_rho_, dt_;
 };
 
@@ -45,7 +45,7 @@ class ExplicitIntegrator {
 // (velocity, previous force, damping) carries over across load increments.
 class AdrIntegrator {
  public:
-  AdrIntegrator(const Body& body, const Boundary& boundary, double dt);
+  AdrIntegrator(const Body& body, const Load& load, double dt);
   // Fictitious density, the same for every point: lambda = 0.25 dt^2 (pi delta^2 h) c/dx * 5.
   static double fictitious_density(const Body& body, double dt);
   IterationStats iterate(Fields& f, ForceModel& forces);
@@ -55,18 +55,18 @@ class AdrIntegrator {
 
  private:
   const Body& body_;
-  const Boundary& boundary_;
+  const Load& load_;
   double dt_, lambda_;
   std::vector<double> fpx_, fpy_;  // F^(n-1), free degrees of freedom only
   double damping_ = 0;
   bool first_ = true;
 };
 
-template <class Load>
-IterationStats ExplicitIntegrator::step(Fields& f, ForceModel& forces, Load&& load) {
+template <class ApplyLoad>
+IterationStats ExplicitIntegrator::step(Fields& f, ForceModel& forces, ApplyLoad&& apply_load) {
   half_kick(f);
   drift(f);
-  load(f);
+  apply_load(f);
   IterationStats st = evaluate(f, forces);
   half_kick(f);
   return st;

@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "core/body.hpp"
-#include "solvers/boundary.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/integrator.hpp"
+#include "solvers/loads/load.hpp"
 
 namespace pdp {
 
@@ -30,8 +30,9 @@ struct Timings {
 
 class Simulation {
  public:
-  // Throws CaseError if the case asks for an unstable explicit time step.
-  Simulation(const Case& kase, Body body);
+  // Keeps its own copy of the case. Throws CaseError if the case asks for an unstable
+  // explicit time step.
+  Simulation(Case kase, Body body);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -43,6 +44,8 @@ class Simulation {
     return forces_->observe(fields_, damage, bond_damage, energy);
   }
   const Timings& timings() const { return timings_; }
+  const Load& load() const { return *load_; }
+  const Case& kase() const { return case_; }
   double explicit_stable_dt() const { return stable_dt_; }
 
   // Checkpoint: everything that evolves (fields, bond coefficients, history, ADR state).
@@ -50,13 +53,13 @@ class Simulation {
   void read_checkpoint(std::istream& in);
 
  private:
-  double opening(int step) const;  // imposed gap change at a load step, m
-  void apply_loads(int step);
+  double level(int step) const;  // the load's level at a load step (Load::apply)
+  void apply_load(int step);
 
-  const Case& case_;
+  const Case case_;
   Body body_;
   Fields fields_;
-  Boundary boundary_;
+  std::unique_ptr<Load> load_;
   std::unique_ptr<ForceModel> forces_;
   std::optional<ExplicitIntegrator> explicit_;
   std::optional<AdrIntegrator> adr_;

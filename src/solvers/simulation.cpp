@@ -21,41 +21,57 @@ void read_vec(std::istream& in, std::vector<T>& v) {
 }
 }  // namespace
 
-Simulation::Simulation(const Case& kase, Body body)
-    : case_(kase),
+// The shortest of 4..17 significant digits that tells a and b apart.
+int digits_apart(double a, double b) {
+  int p = 4;
+  while (p < 17 && fmt::format("{:.{}g}", a, p) == fmt::format("{:.{}g}", b, p)) ++p;
+  return p;
+}
+
+// `v` cut to 3 significant digits, strictly below it: a time step to recommend.
+double below(double v) {
+  const double unit = std::pow(10.0, std::floor(std::log10(v)) - 2);
+  double r = std::floor(v / unit) * unit;
+  if (r >= v) r -= unit;
+  return r;
+}
+
+Simulation::Simulation(Case kase, Body body)
+    : case_(std::move(kase)),
       body_(std::move(body)),
       fields_(body_.n()),
-      boundary_(body_, case_),
+      load_(make_load(body_, case_.loading)),
       forces_(make_force_model(case_.material, body_)) {
   stable_dt_ = ExplicitIntegrator::stable_dt(body_, case_.material.density);
   if (case_.solver.kind == SolverKind::Explicit) {
-    if (case_.solver.dt > stable_dt_)
+    if (case_.solver.dt > stable_dt_) {
+      const int p = digits_apart(case_.solver.dt, stable_dt_);
       throw CaseError("solver.dt",
-                      fmt::format("solver.dt = {:.4g} s exceeds the stable time step {:.4g} s of "
-                                  "this grid and material (MODEL.md 6.1); use solver.dt <= {:.4g}",
-                                  case_.solver.dt, stable_dt_, stable_dt_));
-    explicit_.emplace(body_, boundary_, case_.material.density, case_.solver.dt);
-    apply_loads(0);
+                      fmt::format("solver.dt = {:.{}g} s exceeds the stable time step {:.{}g} s "
+                                  "of this grid and material (docs/model.md §6.1); use solver.dt "
+                                  "= {:.3g} or less (or 0: 0.8 x the stable step)",
+                                  case_.solver.dt, p, stable_dt_, p, below(stable_dt_)));
+    }
+    explicit_.emplace(body_, *load_, case_.material.density, case_.solver.dt);
+    apply_load(0);
     explicit_->start(fields_, *forces_);
   } else {
-    adr_.emplace(body_, boundary_, case_.solver.dt);
+    adr_.emplace(body_, *load_, case_.solver.dt);
   }
 }
 
-double Simulation::opening(int step) const {
-  // rate is per pseudo step (ADR) or per second (explicit); both sides move by rate.
-  const double t = explicit_ ? step * case_.solver.dt : double(step);
-  return 2.0 * case_.loading.rate * t;
-}
-
-void Simulation::apply_loads(int step) {
+double Simulation::level(int step) const {
   const LoadingSpec& ld = case_.loading;
-  if (ld.kind == LoadingKind::Displacement) {
-    boundary_.prescribe(fields_, opening(step), 2.0 * ld.rate);
-  } else {
-    const double ramp = ld.ramp_steps > 0 ? std::min(1.0, step / ld.ramp_steps) : 1.0;
-    boundary_.set_traction(fields_, ramp * ld.sigma_x, ramp * ld.sigma_y);
-  }
+  if (ld.kind == LoadingKind::Traction)  // the ramp: a factor of the case's tractions
+    return ld.ramp_steps > 0 ? std::min(1.0, step / ld.ramp_steps) : 1.0;
+  // rate is per pseudo step (ADR) or per second (explicit); each layer moves by rate.
+  const double t = explicit_ ? step * case_.solver.dt : double(step);
+  return ld.rate * t;
+}
+
+void Simulation::apply_load(int step) {
+  const bool moving = case_.loading.kind == LoadingKind::Displacement;
+  load_->apply(fields_, level(step), moving ? case_.loading.rate : 0.0);
 }
 
 StepRecord Simulation::advance() {
@@ -66,13 +82,13 @@ StepRecord Simulation::advance() {
   double force_s = 0;
   if (explicit_) {
     const IterationStats st =
-        explicit_->step(fields_, *forces_, [&](Fields&) { apply_loads(n); });
+        explicit_->step(fields_, *forces_, [&](Fields&) { apply_load(n); });
     broken_ += st.broken;
     force_s = st.force_s;
     rec.time = n * case_.solver.dt;
     rec.iterations = 1;
   } else {
-    apply_loads(n);
+    apply_load(n);
     const int max_it = std::max(1, case_.solver.iterations_per_step);
     for (int it = 0; it < max_it; ++it) {
       const IterationStats st = adr_->iterate(fields_, *forces_);
@@ -86,14 +102,19 @@ StepRecord Simulation::advance() {
     rec.time = n;
   }
   // Explicit: forces at the end of the step. ADR: forces of the last iteration's evaluation.
-  rec.axial_stress = boundary_.axial_stress(fields_);
-  rec.axial_strain = boundary_.axial_strain(fields_, opening(n));
+  rec.axial_stress = load_->stress(fields_);
+  rec.axial_strain = load_->strain(fields_, level(n));
   rec.broken = broken_;
   // A non-finite response means the integration diverged: stop rather than write garbage.
   if (!std::isfinite(rec.axial_stress + rec.axial_strain + rec.residual + rec.damping))
-    throw std::runtime_error(fmt::format(
-        "the solution diverged at step {} (non-finite response); for explicit runs lower "
-        "solver.dt (stable step {:.4g} s)", n, stable_dt_));
+    throw std::runtime_error(
+        explicit_ ? fmt::format("the explicit solution diverged at step {} (non-finite "
+                                "response); lower solver.dt = {:.4g} s (stable step {:.4g} s)",
+                                n, case_.solver.dt, stable_dt_)
+                  : fmt::format("the ADR solution diverged at step {} (non-finite response); "
+                                "lower solver.dt = {:g} (the pseudo step the fictitious density "
+                                "is built for is 1) or loading.rate",
+                                n, case_.solver.dt));
   step_ = n;
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   timings_.force_s += force_s;

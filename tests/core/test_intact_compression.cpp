@@ -61,7 +61,7 @@ TEST(IntactCompression, CoarseCaseHasPrePeakPeakAndPostPeak) {
   Simulation sim(c, build_body(c, g.specimen, g.flaws));
   std::vector<StepRecord> rows;
   for (int s = 0; s < c.solver.steps; ++s) rows.push_back(sim.advance());
-  const Peak peak = find_peak(rows);
+  const Peak peak = find_peak(rows, Sense::Compression);
   std::printf("peak %.2f MPa at strain %.5f (step %d)\n", peak.stress_MPa, peak.strain, peak.step);
   ASSERT_GT(peak.step, 0);
   ASSERT_LT(peak.step, c.solver.steps * 0.9);  // the run goes well past the peak
