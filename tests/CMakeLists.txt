@@ -26,6 +26,9 @@ set_tests_properties(cli_study_threads_stop_resume PROPERTIES TIMEOUT 300)
 # the spin count it runs with, 0 for passive, once per exec.
 add_test(NAME cli_openmp_passive_wait COMMAND bash -c
   "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose $<TARGET_FILE:pdpipe> bench --points 100 --steps 1 2>&1 | grep -q \"GOMP_SPINCOUNT = '0'\" && ! OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose $<TARGET_FILE:pdpipe> bench --points 100 --steps 1 2>&1 | grep -q \"GOMP_SPINCOUNT = '0'\"")
+add_test(NAME cli_case_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_case_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_case_input PROPERTIES TIMEOUT 300)
 add_test(NAME case_key_reference
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_key_reference.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 

@@ -21,6 +21,7 @@
 #include "io/vtu_series.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/x_server.hpp"
+#include "solvers/past_failure.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp::app {
@@ -157,14 +158,18 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const auto t_loop = clock::now();
   auto last_checkpoint = clock::now();
   bool stopped = false;
+  std::string ended;  // why the run ended before its last step (past_failure)
   long force_evaluations = 0;
   while (sim->step() < last) {
     const StepRecord rec = sim->advance();
     force_evaluations += rec.iterations;
     rows.push_back(rec);
     progress.update(rec);
-    const bool frame = (out.every > 0 && rec.step % out.every == 0) || rec.step == last;
+    ended = past_failure(rec);
+    const bool frame =
+        (out.every > 0 && rec.step % out.every == 0) || rec.step == last || !ended.empty();
     if (frame) write_output(rec);
+    if (!ended.empty()) break;
     if (g_stop_requested || seconds_since(last_checkpoint) > kCheckpointEvery_s) {
       if (!frame) write_file_atomic(dir / "response.csv", response_csv(rows));
       write_checkpoint(dir, *sim);
@@ -179,13 +184,16 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   progress.finish();
   const double loop_s = seconds_since(t_loop);
   if (!stopped && fs::exists(dir / "checkpoint.bin")) fs::remove(dir / "checkpoint.bin");
+  if (!ended.empty()) std::cerr << "pdpipe: warning: run ended early: " << ended << "\n";
 
   const Timings& tm = sim->timings();
   const double solve_s = tm.force_s + tm.update_s;
   const Peak peak = find_peak(rows, sim->load().sense());
   nlohmann::ordered_json j;
   j["case"] = kase.name;
-  j["status"] = stopped ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")" : "finished";
+  j["status"] = stopped          ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")"
+                : ended.empty() ? "finished"
+                                : "ended past failure: " + ended;
   j["points"] = points;
   j["bonds"] = bonds;
   j["prebroken_bonds"] = prebroken;
@@ -214,7 +222,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     std::cerr << fmt::format(
         "pdpipe: {} in {}: {} points, {} bonds, {} steps, {:.3g} bond updates/s on {} threads\n"
         "  timing: setup {:.2f} s, force {:.2f} s, update {:.2f} s, output {:.2f} s\n",
-        stopped ? "stopped" : "finished", dir.string(), points, bonds, sim->step(),
+        stopped ? "stopped" : ended.empty() ? "finished" : "ended past failure", dir.string(), points, bonds, sim->step(),
         j["bond_updates_per_s"].get<double>(), threads, setup_s, tm.force_s, tm.update_s, output_s);
   if (!stopped && args.render) {
     const auto t0 = clock::now();

@@ -111,10 +111,10 @@ StepRecord Simulation::advance() {
         explicit_ ? fmt::format("the explicit solution diverged at step {} (non-finite "
                                 "response); lower solver.dt = {:.4g} s (stable step {:.4g} s)",
                                 n, case_.solver.dt, stable_dt_)
-                  : fmt::format("the ADR solution diverged at step {} (non-finite response); "
-                                "lower solver.dt = {:g} (the pseudo step the fictitious density "
-                                "is built for is 1) or loading.rate",
-                                n, case_.solver.dt));
+                  : fmt::format("the ADR solution diverged at step {} (non-finite response): "
+                                "the load grew faster than relaxation follows; lower "
+                                "loading.rate, or raise solver.iterations_per_step",
+                                n));
   step_ = n;
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   timings_.force_s += force_s;

@@ -110,4 +110,31 @@ TEST(Loads, SenseOfTheCase) {
   EXPECT_EQ(load_sense(c.loading), Sense::Compression);
 }
 
+// The refusal of a too-large explicit step prints the two numbers apart and recommends a
+// step strictly below the stable one (before: "2.359e-07 s exceeds 2.359e-07 s; use
+// solver.dt <= 2.359e-07").
+TEST(Loads, ExplicitStepRefusalRecommendsAStableStep) {
+  Case c = small_compression();
+  c.solver.kind = SolverKind::Explicit;
+  Body body = body_of(c);
+  const double stable = ExplicitIntegrator::stable_dt(body, c.material.density);
+  c.solver.dt = stable * (1 + 1e-9);
+  try {
+    Simulation sim(c, std::move(body));
+    FAIL() << "an unstable step was accepted";
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    const auto at = msg.find("use solver.dt = ");
+    ASSERT_NE(at, std::string::npos) << msg;
+    const double recommended = std::stod(msg.substr(at + 16));
+    EXPECT_LT(recommended, stable) << msg;
+    EXPECT_GT(recommended, 0.98 * stable) << msg;
+    const auto first = msg.find(" s exceeds the stable time step ");
+    ASSERT_NE(first, std::string::npos);
+    const std::string a = msg.substr(12, first - 12);  // after "solver.dt = "
+    const std::string b = msg.substr(first + 32, msg.find(" s of") - first - 32);
+    EXPECT_NE(a, b) << msg;
+  }
+}
+
 }  // namespace pdp
