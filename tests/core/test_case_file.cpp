@@ -1,6 +1,7 @@
 // Case files: a malformed one is refused with the file, the key and what is allowed.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -166,6 +167,38 @@ TEST(CaseFile, SetOverridesAreValidatedAndNamed) {
   const Case d = parse_case(base, "base.toml", {"grid.m=2", "grid.m=3"});
   EXPECT_EQ(d.grid.m, 3);
   EXPECT_EQ(parse_case(to_toml(d), "again.toml").grid.m, 3);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
+// The corpus of malformed case files (tests/data/bad-cases/README.md): each is refused with a
+// CaseFileError that names the file and says what its first line expects; none crashes or
+// throws anything else.
+TEST(CaseFile, MalformedCorpusIsRefused) {
+  int files = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(PDP_SOURCE_DIR "/tests/data/bad-cases")) {
+    if (e.path().extension() != ".toml") continue;
+    ++files;
+    std::ifstream in(e.path());
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    const std::string expect = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "holds no keys";
+    try {
+      load_case(e.path());
+      ADD_FAILURE() << e.path() << " was accepted";
+    } catch (const CaseFileError& err) {
+      const std::string msg = err.what();
+      expect_has(msg, e.path().filename().string());
+      expect_has(msg, expect);
+    } catch (const std::exception& other) {
+      ADD_FAILURE() << e.path() << " threw something other than CaseFileError: " << other.what();
+    }
+  }
+  EXPECT_GE(files, 60);
 }
 
 }  // namespace pdp
