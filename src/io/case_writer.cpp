@@ -1,3 +1,5 @@
+#include <cstdlib>
+
 #include <fmt/format.h>
 
 #include "io/case_schema.hpp"
@@ -6,9 +8,15 @@
 namespace pdp {
 
 namespace {
-// Shortest text that reads back as the same double.
-std::string num(double v) { return fmt::format("{}", v); }
-std::string point(const Point& p) { return "[" + num(p[0]) + ", " + num(p[1]) + "]"; }
+// The fewest significant digits that read back as the same double (1e+10, not 10000000000).
+std::string num(double v) {
+  for (int p = 1; p < 17; ++p) {
+    const std::string t = fmt::format("{:.{}g}", v, p);
+    if (std::strtod(t.c_str(), nullptr) == v) return t;
+  }
+  return fmt::format("{:.17g}", v);
+}
+std::string point(const Point& p) { return fmt::format("[{}, {}]", num(p[0]), num(p[1])); }
 std::string str(const std::string& s) {
   std::string t = "\"";
   for (unsigned char ch : s) {
