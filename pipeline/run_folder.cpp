@@ -3,18 +3,18 @@
 #include <vtkAbstractArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkNew.h>
 #include <vtkStringArray.h>
-#include <vtkXMLDataElement.h>
-#include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "io/run_format.hpp"
+
 namespace fs = std::filesystem;
+namespace rf = pdp::run_format;
 
 namespace pdp::pipeline {
 
@@ -24,40 +24,19 @@ void require_file(const fs::path& file) {
   if (!fs::is_regular_file(file)) throw std::runtime_error("missing file: " + file.string());
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    cell.erase(std::remove_if(cell.begin(), cell.end(), [](char c) { return c == '\r' || c == ' '; }),
-               cell.end());
-    cells.push_back(cell);
-  }
-  return cells;
+void add_string(vtkFieldData* fd, const char* name, const std::string& value) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
 }
 
 }  // namespace
 
 std::vector<FrameEntry> read_series(const fs::path& rundir) {
-  const fs::path pvd = rundir / "series.pvd";
-  require_file(pvd);
-  auto parser = vtkSmartPointer<vtkXMLDataParser>::New();
-  parser->SetFileName(pvd.c_str());
-  if (!parser->Parse() || !parser->GetRootElement())
-    throw std::runtime_error("not a valid XML collection: " + pvd.string());
-  vtkXMLDataElement* collection = parser->GetRootElement()->FindNestedElementWithName("Collection");
-  if (!collection) throw std::runtime_error("no <Collection> in " + pvd.string());
   std::vector<FrameEntry> frames;
-  for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i) {
-    vtkXMLDataElement* ds = collection->GetNestedElement(i);
-    if (std::string(ds->GetName()) != "DataSet") continue;
-    const char* file = ds->GetAttribute("file");
-    double t = 0.0;
-    if (!file || !ds->GetScalarAttribute("timestep", t))
-      throw std::runtime_error("DataSet without file or timestep in " + pvd.string());
-    frames.push_back({t, rundir / file});
-  }
-  if (frames.empty()) throw std::runtime_error("no frames listed in " + pvd.string());
+  for (const auto& e : rf::read_series(rundir)) frames.push_back({e.time, rundir / e.file});
+  if (frames.empty()) throw std::runtime_error("no frames listed in " + (rundir / rf::kSeries).string());
   std::stable_sort(frames.begin(), frames.end(),
                    [](const FrameEntry& a, const FrameEntry& b) { return a.timestep < b.timestep; });
   return frames;
@@ -71,11 +50,19 @@ vtkSmartPointer<vtkUnstructuredGrid> read_frame(const fs::path& vtu) {
   vtkSmartPointer<vtkUnstructuredGrid> grid = reader->GetOutput();
   if (!grid || grid->GetNumberOfPoints() == 0)
     throw std::runtime_error("frame has no points: " + vtu.string());
+  // The run's labels live in run.json, beside frames/ (frames carry numbers only, for readers
+  // such as meshio that take no strings).
+  const fs::path rundir = vtu.parent_path().parent_path();
+  if (rf::is_run_folder(rundir)) {
+    const rf::RunIdentity id = rf::read_run_json(rundir);
+    add_string(grid->GetFieldData(), "case_name", id.case_name);
+    add_string(grid->GetFieldData(), "time_unit", id.time_unit);
+  }
   return grid;
 }
 
 vtkSmartPointer<vtkPolyData> read_flaws(const fs::path& rundir) {
-  const fs::path vtp = rundir / "flaws.vtp";
+  const fs::path vtp = rundir / rf::kFlaws;
   if (!fs::exists(vtp)) return nullptr;
   auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
   reader->SetFileName(vtp.c_str());
@@ -83,38 +70,7 @@ vtkSmartPointer<vtkPolyData> read_flaws(const fs::path& rundir) {
   return reader->GetOutput();
 }
 
-const std::vector<double>& Table::column(const std::string& name) const {
-  auto it = columns.find(name);
-  if (it == columns.end())
-    throw std::runtime_error("column '" + name + "' missing in " + file.string());
-  return it->second;
-}
-
-Table read_response(const fs::path& rundir) {
-  Table table;
-  table.file = rundir / "response.csv";
-  require_file(table.file);
-  std::ifstream in(table.file);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error("empty file: " + table.file.string());
-  const std::vector<std::string> names = split_csv_line(line);
-  for (const auto& n : names) table.columns[n];
-  while (std::getline(in, line)) {
-    if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> cells = split_csv_line(line);
-    if (cells.size() != names.size())
-      throw std::runtime_error("row with " + std::to_string(cells.size()) + " cells, header has " +
-                               std::to_string(names.size()) + ": " + table.file.string());
-    for (size_t c = 0; c < names.size(); ++c) {
-      try {
-        table.columns[names[c]].push_back(std::stod(cells[c]));
-      } catch (const std::exception&) {
-        throw std::runtime_error("not a number '" + cells[c] + "' in " + table.file.string());
-      }
-    }
-  }
-  return table;
-}
+Table read_response(const fs::path& rundir) { return rf::read_table(rundir / rf::kResponse); }
 
 bool has_field(vtkUnstructuredGrid* frame, const char* name) {
   return frame->GetFieldData() && frame->GetFieldData()->GetAbstractArray(name);

@@ -1,5 +1,6 @@
-// Reading the files of a run folder (docs/run-folder.md): series.pvd, frames, response.csv,
-// flaws.vtp. Every missing or malformed file is a std::runtime_error naming the file.
+// Reading the files of a run folder (docs/run-folder.md) for the pipeline: series.pvd, frames,
+// response.csv, flaws.vtp, through the format's readers (io/run_format.hpp) where it has them.
+// Every missing or malformed file is a std::runtime_error naming the file.
 #pragma once
 
 #include <vtkPolyData.h>
@@ -7,9 +8,10 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
+
+#include "io/run_format.hpp"
 
 namespace pdp::pipeline {
 
@@ -21,19 +23,15 @@ struct FrameEntry {
 // The DataSet entries of rundir/series.pvd, in increasing timestep.
 std::vector<FrameEntry> read_series(const std::filesystem::path& rundir);
 
+// A frame, with the run's case_name and time_unit (run.json of the folder above frames/) added
+// to its field data as strings when the folder has a run.json.
 vtkSmartPointer<vtkUnstructuredGrid> read_frame(const std::filesystem::path& vtu);
 
 // rundir/flaws.vtp, or nullptr when the case has no flaws (the file is then absent).
 vtkSmartPointer<vtkPolyData> read_flaws(const std::filesystem::path& rundir);
 
-// A CSV table read by header name.
-struct Table {
-  std::filesystem::path file;
-  std::map<std::string, std::vector<double>> columns;
-  // The named column; throws naming the file and the column when it is absent.
-  const std::vector<double>& column(const std::string& name) const;
-};
-
+// response.csv by header name, read by the format's one reader (io/run_format.hpp).
+using Table = run_format::Table;
 Table read_response(const std::filesystem::path& rundir);
 
 // Field data helpers of a frame; a missing field throws naming the field.
@@ -42,7 +40,7 @@ bool has_field(vtkUnstructuredGrid* frame, const char* name);
 // A string of the frame's FieldData, empty when absent.
 std::string field_string(vtkUnstructuredGrid* frame, const char* name);
 
-// FieldData case_name, or the folder name when the frame carries none.
+// The case name (run.json, through read_frame), or the folder name when the run has none.
 std::string case_label(vtkUnstructuredGrid* frame, const std::filesystem::path& rundir);
 
 }  // namespace pdp::pipeline

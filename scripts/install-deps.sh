@@ -2,12 +2,13 @@
 # Installs the Debian 12 packages pdpipe needs that are not installed yet (nothing when all are).
 set -euo pipefail
 packages=(
-  cmake g++ make pkg-config git
+  cmake g++ make pkg-config git zlib1g-dev
   libvtk9-dev libeigen3-dev libcgal-dev libgmsh-dev gmsh
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
   xvfb xauth       # off-screen renders: Debian's VTK is X11/GLX only
   paraview         # the ParaView state checks (pvpython comes from python3-paraview, unpacked)
+  python3-meshio   # the run-folder test reads frames with meshio (a second, independent reader)
 )
 missing=()
 for p in "${packages[@]}"; do

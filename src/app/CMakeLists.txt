@@ -1,4 +1,4 @@
-add_executable(pdpipe main.cpp run_command.cpp bench_command.cpp geometry_command.cpp
+add_executable(pdpipe main.cpp run_command.cpp output_folder.cpp memory_estimate.cpp bench_command.cpp geometry_command.cpp
   bondlaw_command.cpp study_command.cpp progress.cpp case_body.cpp)
 target_link_libraries(pdpipe PRIVATE pdp_core pdp_geometry pdp_pipeline CLI11::CLI11)
 set_target_properties(pdpipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,8 @@
 // The geometry and body of a loaded case, with geometry errors reported against the case file.
 #pragma once
 
+#include <functional>
+
 #include "core/build_body.hpp"
 
 namespace pdp::app {
@@ -12,5 +14,7 @@ struct CaseBody {
 
 // Throws CaseFileError naming the case file and the key when the geometry is invalid.
 CaseBody build_case_body(const Case& kase);
+// The same, calling check(geometry) before the body is built (the memory check of a run).
+CaseBody build_case_body(const Case& kase, const std::function<void(const CaseGeometry&)>& check);
 
 }  // namespace pdp::app

@@ -16,8 +16,13 @@ struct RunArgs {
   std::filesystem::path out;
   int threads = 0;
   bool quiet = false, force = false, resume = false, render = true;
+  std::optional<double> checkpoint_minutes;  // --checkpoint-minutes; unset: the case's
 };
 int run_command(const RunArgs& args);
+
+// Wall-clock minutes between checkpoints: --checkpoint-minutes when given, else case_minutes.
+inline constexpr double kDefaultCheckpointMinutes = 5;
+double checkpoint_minutes(const RunArgs& args, double case_minutes);
 
 // Runs a loaded case into `dir` (which must be new or hold the checkpoint of args.resume).
 struct RunResult {

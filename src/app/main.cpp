@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "Replace an existing run folder");
   run_cmd->add_flag("--resume", run.resume, "Continue a stopped run from its checkpoint (CASE is the run folder)");
   run_cmd->add_flag("!--no-render", run.render, "Skip the images at the end");
+  run_cmd->add_option("--checkpoint-minutes", run.checkpoint_minutes,
+                      "Wall-clock minutes between checkpoints after the first frame (default 5)")
+      ->check(CLI::PositiveNumber);
 
   BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "Time the force loop and update on a synthetic elastic plate");

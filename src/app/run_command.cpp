@@ -4,6 +4,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,12 +12,16 @@
 
 #include "app/case_body.hpp"
 #include "app/commands.hpp"
+#include "app/memory_estimate.hpp"
+#include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "core/build_body.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/flaws_vtp.hpp"
+#include "io/run_format.hpp"
 #include "io/run_table.hpp"
 #include "io/vtu_series.hpp"
 #include "pipeline/pipeline.hpp"
@@ -26,6 +31,7 @@
 namespace pdp::app {
 
 namespace fs = std::filesystem;
+namespace rf = run_format;
 using clock = std::chrono::steady_clock;
 
 namespace {
@@ -34,41 +40,28 @@ namespace {
 std::atomic<bool> g_stop_requested{false};
 extern "C" void request_stop(int) { g_stop_requested = true; }
 
-constexpr char kCheckpointMagic[8] = {'P', 'D', 'P', 'C', 'K', 'P', 'T', '1'};
-constexpr double kCheckpointEvery_s = 300;
-
 double seconds_since(clock::time_point t) {
   return std::chrono::duration<double>(clock::now() - t).count();
 }
 
-void write_checkpoint(const fs::path& dir, const Simulation& sim) {
-  write_atomic_with(dir / "checkpoint.bin", [&](const fs::path& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out.write(kCheckpointMagic, 8);
-    const std::int64_t n = sim.body().n(), k = std::int64_t(sim.body().coef.size());
-    out.write(reinterpret_cast<const char*>(&n), 8);
-    out.write(reinterpret_cast<const char*>(&k), 8);
-    sim.write_checkpoint(out);
-    if (!out) throw std::runtime_error("could not write the checkpoint " + temp.string());
-  });
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("missing file: " + file.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
-void read_checkpoint(const fs::path& dir, Simulation& sim) {
-  std::ifstream in(dir / "checkpoint.bin", std::ios::binary);
-  if (!in) throw std::runtime_error((dir / "checkpoint.bin").string() + ": no checkpoint to resume from");
-  char magic[8];
-  std::int64_t n = 0, k = 0;
-  in.read(magic, 8);
-  in.read(reinterpret_cast<char*>(&n), 8);
-  in.read(reinterpret_cast<char*>(&k), 8);
-  if (!in || std::memcmp(magic, kCheckpointMagic, 8) != 0 || n != sim.body().n() ||
-      k != std::int64_t(sim.body().coef.size()))
-    throw std::runtime_error((dir / "checkpoint.bin").string() +
-                             ": not a checkpoint of this case (was case.toml edited?)");
-  sim.read_checkpoint(in);
+CheckpointHeader checkpoint_header(const Simulation& sim, const std::string& case_hash) {
+  return {rf::pdpipe_version(), case_hash, sim.body().n(), std::int64_t(sim.body().coef.size()),
+          sim.step()};
 }
 
 }  // namespace
+
+double checkpoint_minutes(const RunArgs& args, double case_minutes) {
+  return args.checkpoint_minutes.value_or(case_minutes);
+}
 
 int run_command(const RunArgs& args) {
   Case kase;
@@ -76,22 +69,11 @@ int run_command(const RunArgs& args) {
   if (args.resume) {
     if (args.case_file.empty()) throw std::runtime_error("--resume needs the run folder: pdpipe run --resume DIR");
     dir = args.case_file;
-    kase = load_case(dir / "case.toml");
+    kase = load_case(dir / rf::kCase);
   } else {
     kase = args.case_file.empty() ? default_case() : load_case(args.case_file);
     dir = args.out.empty() ? fs::path("runs") / kase.name : args.out;
-    if (fs::exists(dir) && !fs::is_empty(dir)) {
-      if (!args.force)
-        throw std::runtime_error(fmt::format(
-            "{} already holds a run; use --force to replace it, --resume to continue it, or -o "
-            "to choose another folder", dir.string()));
-      // --force replaces a run folder, never a folder of anything else.
-      if (!fs::exists(dir / "case.toml"))
-        throw std::runtime_error(fmt::format(
-            "{} is not empty and holds no run (no case.toml): not replacing it, even with --force",
-            dir.string()));
-      fs::remove_all(dir);
-    }
+    claim_output_folder(dir, FolderKind::Run, args.force);
   }
   const RunResult result = execute_run(kase, dir, args);
   return result.stopped ? 130 : 0;
@@ -102,7 +84,11 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   for (const auto& w : case_warnings(kase)) std::cerr << "pdpipe: warning: " << w << "\n";
   const int threads = omp_get_max_threads();
 
-  auto [geo, body] = build_case_body(kase);
+  MemoryEstimate memory;
+  auto [geo, body] = build_case_body(kase, [&](const CaseGeometry& g) {
+    memory = estimate_memory(kase, g);
+    if (const auto available = available_memory()) check_memory(memory, *available);
+  });
   if (kase.solver.kind == "explicit" && kase.solver.dt == 0.0)
     kase.solver.dt = 0.8 * ExplicitIntegrator::stable_dt(body, kase.material.density);
   const std::int64_t points = body.points(), bonds = body.bonds(), prebroken = body.prebroken;
@@ -114,56 +100,89 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     throw case_file_error(kase, e);
   }
 
-  fs::create_directories(dir / "frames");
-  PvdSeries series(dir);
+  const fs::path checkpoint = dir / rf::kCheckpoint;
+  std::string case_hash;
   std::vector<StepRecord> rows;
-  if (args.resume) {
-    read_checkpoint(dir, *sim);
-    rows = read_response_csv(dir / "response.csv", sim->step());
-    series.reload(sim->step());
-  } else {
+  PvdSeries series(dir);
+  auto response = [&] {
+    if (args.resume) {
+      case_hash = rf::text_hash(file_text(dir / rf::kCase));
+      read_checkpoint_file(checkpoint, checkpoint_header(*sim, case_hash),
+                           [&](std::istream& in) { sim->read_checkpoint(in); });
+      series.reload(sim->step());
+      return ResponseLog::resume(dir / rf::kResponse, sim->step(), &rows);
+    }
     if (!kase.specimen.geo.empty())  // the resolved case must work from the run folder too
       kase.specimen.geo = fs::absolute(kase.source.parent_path() / kase.specimen.geo).string();
-    write_file_atomic(dir / "case.toml", to_toml(kase));
-    if (!geo.flaws.empty()) write_polylines_vtp(dir / "flaws.vtp", geo.flaws.outlines());
-  }
+    const std::string case_text = to_toml(kase);
+    case_hash = rf::text_hash(case_text);
+    fs::create_directories(dir / rf::kFrames);
+    // The marker first: from here on --force may replace the folder, and only from here on.
+    rf::RunIdentity id;
+    id.pdpipe_version = rf::pdpipe_version();
+    id.case_name = kase.name;
+    id.case_hash = case_hash;
+    id.started = rf::utc_now_iso8601();
+    id.time_unit = kase.solver.kind == "explicit" ? "s" : "step";
+    write_file_atomic(dir / rf::kMarker, rf::run_json(id));
+    write_file_atomic(dir / rf::kCase, case_text);
+    if (!geo.flaws.empty()) write_polylines_vtp(dir / rf::kFlaws, geo.flaws.outlines());
+    return ResponseLog::create(dir / rf::kResponse);
+  }();
   const double setup_s = seconds_since(t_setup);
 
   const OutputSpec& out = kase.output;
   double output_s = 0;
-  auto write_output = [&](const StepRecord& rec) {
+  auto write_frame_of = [&](const StepRecord& rec) {
     const auto t0 = clock::now();
     const auto obs = sim->observe(out.has("damage"), out.has("bond_damage"),
                                   out.has("strain_energy_density"));
-    const FrameInfo info{rec.step, rec.time, rec.axial_stress * 1e-6, rec.axial_strain, kase.name,
-                         kase.solver.kind == "explicit" ? "s" : "step"};
-    write_frame(dir / frame_name(rec.step), sim->body(), sim->fields(), obs,
+    const FrameInfo info{rec.step, rec.time, rec.axial_stress * 1e-6, rec.axial_strain};
+    write_frame(dir / rf::frame_name(rec.step), sim->body(), sim->fields(), obs,
                 FrameContent{out.has("displacement"), false}, info);
-    series.add(rec.time, frame_name(rec.step));
-    write_file_atomic(dir / "response.csv", response_csv(rows));
+    series.add(rec.time, rec.step);
+    response.flush();
+    output_s += seconds_since(t0);
+  };
+  auto write_checkpoint = [&] {
+    const auto t0 = clock::now();
+    response.flush();  // the rows up to the checkpoint's step are on disk before it is
+    write_checkpoint_file(checkpoint, checkpoint_header(*sim, case_hash),
+                          [&](std::ostream& o) { sim->write_checkpoint(o); });
     output_s += seconds_since(t0);
   };
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  if (!args.resume) write_output(StepRecord{});
+  if (!args.resume) write_frame_of(StepRecord{});  // the reference state; response.csv starts at step 1
 
   const int first = sim->step(), last = kase.solver.steps;
+  const double checkpoint_every_s = 60 * checkpoint_minutes(args, kDefaultCheckpointMinutes);
   Progress progress(kase.name, first, last, args.quiet);
   const auto t_loop = clock::now();
-  auto last_checkpoint = clock::now();
+  // The first frame of this invocation is checkpointed at once (a crash in the first minutes
+  // loses at most one frame interval), later ones every checkpoint_every_s.
+  std::optional<clock::time_point> last_checkpoint;
   bool stopped = false;
+  std::string diverged;
   long force_evaluations = 0;
   while (sim->step() < last) {
-    const StepRecord rec = sim->advance();
+    StepRecord rec;
+    try {
+      rec = sim->advance();
+    } catch (const std::runtime_error& e) {  // a non-finite response: Simulation::advance
+      diverged = e.what();
+      break;
+    }
     force_evaluations += rec.iterations;
     rows.push_back(rec);
+    response.add(rec);
     progress.update(rec);
     const bool frame = (out.every > 0 && rec.step % out.every == 0) || rec.step == last;
-    if (frame) write_output(rec);
-    if (g_stop_requested || seconds_since(last_checkpoint) > kCheckpointEvery_s) {
-      if (!frame) write_file_atomic(dir / "response.csv", response_csv(rows));
-      write_checkpoint(dir, *sim);
+    if (frame) write_frame_of(rec);
+    const bool due = last_checkpoint ? seconds_since(*last_checkpoint) > checkpoint_every_s : frame;
+    if ((g_stop_requested || due) && rec.step < last) {
+      write_checkpoint();
       last_checkpoint = clock::now();
       if (g_stop_requested) {
         stopped = true;
@@ -171,17 +190,24 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
       }
     }
   }
+  response.flush();
   if (!rows.empty()) progress.update(rows.back(), true);
   progress.finish();
   const double loop_s = seconds_since(t_loop);
-  if (!stopped && fs::exists(dir / "checkpoint.bin")) fs::remove(dir / "checkpoint.bin");
+  if (!stopped && diverged.empty() && fs::exists(checkpoint)) fs::remove(checkpoint);
 
   const Timings& tm = sim->timings();
   const double solve_s = tm.force_s + tm.update_s;
   const Peak peak = find_peak(rows);
+  const std::string status =
+      !diverged.empty() ? "diverged"
+      : stopped         ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")"
+                        : "finished";
   nlohmann::ordered_json j;
+  j["format_version"] = rf::kVersion;
   j["case"] = kase.name;
-  j["status"] = stopped ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")" : "finished";
+  j["status"] = status;
+  if (!diverged.empty()) j["error"] = diverged;
   j["points"] = points;
   j["bonds"] = bonds;
   j["prebroken_bonds"] = prebroken;
@@ -192,6 +218,9 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["bond_updates_per_s"] = solve_s > 0 ? double(bonds) * force_evaluations / solve_s : 0.0;
   j["timing_s"] = {{"setup", setup_s}, {"force", tm.force_s}, {"update", tm.update_s},
                    {"output", output_s}, {"other", std::max(0.0, loop_s - solve_s - output_s)}};
+  j["memory_estimate_bytes"] = memory.bytes;
+  j["bytes_per_point"] = memory.bytes_per_point;
+  j["bytes_per_bond"] = memory.bytes_per_bond;
   j["micromodulus_N_per_m6"] = sim->body().c;
   j["horizon_m"] = kase.horizon();
   j["stable_dt_s"] = sim->explicit_stable_dt();
@@ -201,7 +230,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["peak_strain"] = peak.strain;
   j["peak_step"] = peak.step;
   j["broken_bonds"] = rows.empty() ? 0 : rows.back().broken;
-  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
+  write_file_atomic(dir / rf::kSummary, j.dump(2) + "\n");
+  if (!diverged.empty())
+    throw std::runtime_error(fmt::format("{} (rows up to step {} kept in {})", diverged, sim->step(),
+                                         (dir / rf::kResponse).string()));
 
   if (!args.quiet)
     std::cerr << fmt::format(
@@ -214,7 +246,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     pipeline::PrivateXServer x;
     pipeline::render_run(dir, pipeline::RenderOptions{});
     if (!args.quiet)
-      std::cerr << fmt::format("  images in {} ({:.1f} s)\n", (dir / "images").string(), seconds_since(t0));
+      std::cerr << fmt::format("  images in {} ({:.1f} s)\n", (dir / rf::kImages).string(), seconds_since(t0));
   }
   return {stopped, peak.stress_MPa, peak.strain, setup_s + loop_s, points, bonds};
 }

@@ -11,6 +11,26 @@
 
 namespace pdp {
 
+int boundary_layers(const Case& kase) {
+  return kase.loading.kind == "displacement" ? kase.loading.layers : 0;
+}
+
+Lattice uniform_lattice(const Case& kase, const geometry::Specimen& specimen, int reach) {
+  const double dx = kase.grid.dx;
+  const auto bb = specimen.bbox();
+  const int cols = std::max(1, int(std::lround((bb[1] - bb[0]) / dx)));
+  const int rows = std::max(1, int(std::lround((bb[3] - bb[2]) / dx)));
+  const int layers = boundary_layers(kase);
+  Lattice L;
+  L.dx = dx;
+  L.pad = reach;
+  L.nx = cols + 2 * L.pad;
+  L.ny = rows + 2 * layers + 2 * L.pad;
+  L.x0 = bb[0] + 0.5 * dx - L.pad * dx;
+  L.y0 = bb[2] + 0.5 * dx - (L.pad + layers) * dx;
+  return L;
+}
+
 namespace {
 
 void set_constants(Body& body, const Case& kase) {
@@ -25,16 +45,10 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
   const double dx = kase.grid.dx;
   body.stencil = Stencil::build(dx, kase.grid.m);
 
-  const auto bb = specimen.bbox();
-  const int cols = std::max(1, int(std::lround((bb[1] - bb[0]) / dx)));
-  const int rows = std::max(1, int(std::lround((bb[3] - bb[2]) / dx)));
-  const int layers = kase.loading.kind == "displacement" ? kase.loading.layers : 0;
   Lattice& L = body.lattice;
-  L.pad = body.stencil.reach;
-  L.nx = cols + 2 * L.pad;
-  L.ny = rows + 2 * layers + 2 * L.pad;
-  L.x0 = bb[0] + 0.5 * dx - L.pad * dx;
-  L.y0 = bb[2] + 0.5 * dx - (L.pad + layers) * dx;
+  L = uniform_lattice(kase, specimen, body.stencil.reach);
+  const int layers = boundary_layers(kase);
+  const int cols = L.nx - 2 * L.pad, rows = L.ny - 2 * L.pad - 2 * layers;
 
   const std::int64_t n = L.cells();
   body.x.resize(n);

@@ -6,7 +6,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include "io/atomic_file.hpp"
+#include "io/vtk_xml_file.hpp"
 
 namespace pdp {
 
@@ -23,12 +23,9 @@ void write_polylines_vtp(const std::filesystem::path& file,
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(pts);
   poly->SetLines(cells);
-  write_atomic_with(file, [&](const std::filesystem::path& temp) {
-    vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetFileName(temp.c_str());
-    w->SetInputData(poly);
-    if (!w->Write()) throw std::runtime_error("VTK could not write " + temp.string());
-  });
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(poly);
+  write_vtk_xml_atomic(file, *w);
 }
 
 }  // namespace pdp

@@ -1,40 +1,64 @@
 #include "io/run_table.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
+
+#include "io/run_format.hpp"
 
 namespace pdp {
 
-std::string response_csv(const std::vector<StepRecord>& rows) {
-  std::string s = "step,time,axial_strain,axial_stress_MPa,broken_bonds,damping,residual,iterations\n";
-  for (const auto& r : rows)
-    s += fmt::format("{},{:.10g},{:.10g},{:.10g},{},{:.6g},{:.6g},{}\n", r.step, r.time,
-                     r.axial_strain, r.axial_stress * 1e-6, r.broken, r.damping, r.residual,
-                     r.iterations);
-  return s;
+std::string response_header() {
+  std::string s;
+  for (const char* c : run_format::kResponseColumns) s += std::string(s.empty() ? "" : ",") + c;
+  return s + "\n";
 }
 
-std::vector<StepRecord> read_response_csv(const std::filesystem::path& file, int last_step) {
+std::string response_row(const StepRecord& r) {
+  return fmt::format("{},{:.10g},{:.10g},{:.10g},{},{:.6g},{:.6g},{}\n", r.step, r.time,
+                     r.axial_strain, r.axial_stress * 1e-6, r.broken, r.damping, r.residual,
+                     r.iterations);
+}
+
+std::vector<StepRecord> read_response_rows(const std::filesystem::path& file, int last_step) {
+  const run_format::Table t = run_format::read_table(file);
+  const auto& step = t.column("step");
+  const auto &time = t.column("time"), &strain = t.column("axial_strain"),
+             &stress = t.column("axial_stress_MPa"), &broken = t.column("broken_bonds"),
+             &damping = t.column("damping"), &residual = t.column("residual"),
+             &iterations = t.column("iterations");
   std::vector<StepRecord> rows;
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
+  for (std::size_t i = 0; i < t.rows() && step[i] <= last_step; ++i) {
     StepRecord r;
-    double stress_MPa = 0;
-    long long broken = 0;
-    if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lld,%lf,%lf,%d", &r.step, &r.time,
-                    &r.axial_strain, &stress_MPa, &broken, &r.damping, &r.residual,
-                    &r.iterations) != 8)
-      break;
-    r.axial_stress = stress_MPa * 1e6;
-    r.broken = broken;
-    if (r.step > last_step) break;
+    r.step = int(step[i]);
+    r.time = time[i];
+    r.axial_strain = strain[i];
+    r.axial_stress = stress[i] * 1e6;
+    r.broken = std::int64_t(broken[i]);
+    r.damping = damping[i];
+    r.residual = residual[i];
+    r.iterations = int(iterations[i]);
     rows.push_back(r);
   }
   return rows;
+}
+
+ResponseLog ResponseLog::create(const std::filesystem::path& file) {
+  write_file_atomic(file, response_header());
+  return ResponseLog(file);
+}
+
+ResponseLog ResponseLog::resume(const std::filesystem::path& file, int last_step,
+                                std::vector<StepRecord>* rows) {
+  *rows = read_response_rows(file, last_step);
+  std::string text = response_header();
+  for (const auto& r : *rows) text += response_row(r);
+  write_file_atomic(file, text);  // once per resume: drops rows past the checkpoint
+  return ResponseLog(file);
+}
+
+void ResponseLog::flush() {
+  if (!pending_.empty()) file_.append(pending_);
+  pending_.clear();
+  file_.sync();
 }
 
 Peak find_peak(const std::vector<StepRecord>& rows) {

@@ -5,14 +5,35 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {
 
-// Columns: step,time,axial_strain,axial_stress_MPa,broken_bonds,damping,residual,iterations.
-std::string response_csv(const std::vector<StepRecord>& rows);
-// Reads a response.csv written by response_csv, keeping rows up to `last_step`.
-std::vector<StepRecord> read_response_csv(const std::filesystem::path& file, int last_step);
+// Columns: run_format::kResponseColumns.
+std::string response_header();
+std::string response_row(const StepRecord& r);
+// The rows of a response.csv up to `last_step` (run_format::read_table: the one reader).
+std::vector<StepRecord> read_response_rows(const std::filesystem::path& file, int last_step);
+
+// response.csv grown by appending the rows of each step: output cost per step stays constant
+// however long the run. add() buffers; flush() appends and fsyncs (at frames and checkpoints).
+class ResponseLog {
+ public:
+  // A new table holding the header only.
+  static ResponseLog create(const std::filesystem::path& file);
+  // An existing table cut back to `last_step` (a resumed run's checkpoint step); *rows gets
+  // the rows kept.
+  static ResponseLog resume(const std::filesystem::path& file, int last_step,
+                            std::vector<StepRecord>* rows);
+  void add(const StepRecord& r) { pending_ += response_row(r); }
+  void flush();
+
+ private:
+  explicit ResponseLog(const std::filesystem::path& file) : file_(file) {}
+  AppendFile file_;
+  std::string pending_;
+};
 
 struct Peak {
   double stress_MPa = 0, strain = 0;

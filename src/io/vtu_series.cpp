@@ -1,10 +1,5 @@
 #include "io/vtu_series.hpp"
 
-#include <fstream>
-#include <regex>
-#include <sstream>
-
-#include <fmt/format.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -12,15 +7,14 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
-#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "io/atomic_file.hpp"
+#include "io/run_format.hpp"
+#include "io/vtk_xml_file.hpp"
 
 namespace pdp {
-
-std::string frame_name(int step) { return fmt::format("frames/frame_{:06d}.vtu", step); }
 
 namespace {
 template <class Array>
@@ -84,51 +78,27 @@ void write_frame(const std::filesystem::path& file, const Body& body, const Fiel
   add_field<vtkDoubleArray>(fd, "dx", body.lattice.dx);
   add_field<vtkDoubleArray>(fd, "axial_stress_MPa", info.axial_stress_MPa);
   add_field<vtkDoubleArray>(fd, "axial_strain", info.axial_strain);
-  vtkNew<vtkStringArray> name;
-  name->SetName("case_name");
-  name->InsertNextValue(info.case_name);
-  fd->AddArray(name);
-  vtkNew<vtkStringArray> unit;
-  unit->SetName("time_unit");
-  unit->InsertNextValue(info.time_unit);
-  fd->AddArray(unit);
 
   std::filesystem::create_directories(file.parent_path());
-  write_atomic_with(file, [&](const std::filesystem::path& temp) {
-    vtkNew<vtkXMLUnstructuredGridWriter> w;
-    w->SetFileName(temp.c_str());
-    w->SetInputData(grid);
-    w->SetDataModeToAppended();
-    w->EncodeAppendedDataOff();
-    w->SetCompressorTypeToZLib();
-    if (np > 50'000'000) w->SetHeaderTypeToUInt64();
-    if (!w->Write()) throw std::runtime_error("VTK could not write " + temp.string());
-  });
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetInputData(grid);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressorTypeToZLib();
+  if (np > 50'000'000) w->SetHeaderTypeToUInt64();
+  write_vtk_xml_atomic(file, *w);
 }
 
-void PvdSeries::add(double time, const std::string& relative_file) {
-  frames_.emplace_back(time, relative_file);
-  write();
-}
-
-void PvdSeries::write() const {
-  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-  for (const auto& [t, f] : frames_)
-    x += fmt::format("    <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n", t, f);
-  x += "  </Collection>\n</VTKFile>\n";
-  write_file_atomic(dir_ / "series.pvd", x);
+void PvdSeries::add(double time, int step) {
+  entries_.push_back({time, run_format::frame_name(step), step});
+  write_file_atomic(dir_ / run_format::kSeries, run_format::series_pvd(entries_));
 }
 
 void PvdSeries::reload(int last_step) {
-  frames_.clear();
-  std::ifstream in(dir_ / "series.pvd");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  const std::regex entry("timestep=\"([^\"]+)\" part=\"0\" file=\"(frames/frame_(\\d+)\\.vtu)\"");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
-    if (std::stoi((*it)[3]) <= last_step) frames_.emplace_back(std::stod((*it)[1]), (*it)[2]);
-  write();
+  entries_.clear();
+  for (auto& e : run_format::read_series(dir_))
+    if (e.step >= 0 && e.step <= last_step) entries_.push_back(std::move(e));
+  write_file_atomic(dir_ / run_format::kSeries, run_format::series_pvd(entries_));
 }
 
 }  // namespace pdp

@@ -1,5 +1,5 @@
 // Frames as VTK XML unstructured grids (appended raw binary, zlib) and the ParaView .pvd
-// collection that lists them (VTK 9.1 has no PVD writer: STACK.md). Layout: docs/run-folder.md.
+// collection that lists them (VTK 9.1 has no PVD writer). Layout: docs/run-folder.md.
 #pragma once
 
 #include <filesystem>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/body.hpp"
+#include "io/run_format.hpp"
 #include "solvers/fields.hpp"
 #include "solvers/observables.hpp"
 
@@ -17,8 +18,6 @@ struct FrameInfo {
   double time = 0;
   double axial_stress_MPa = 0;
   double axial_strain = 0;
-  std::string case_name;
-  std::string time_unit = "s";  // "s" (explicit) or "step" (ADR pseudo time)
 };
 
 struct FrameContent {
@@ -31,20 +30,19 @@ struct FrameContent {
 void write_frame(const std::filesystem::path& file, const Body& body, const Fields& fields,
                  const PointObservables& obs, FrameContent content, const FrameInfo& info);
 
+// series.pvd of a run folder. Rewritten whole (atomically) per frame: it lists frames only, so
+// it stays small.
 class PvdSeries {
  public:
   explicit PvdSeries(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  // Adds a frame (path relative to the folder) and rewrites series.pvd atomically.
-  void add(double time, const std::string& relative_file);
+  // Adds the frame of `step` (run_format::frame_name) and rewrites series.pvd.
+  void add(double time, int step);
   // Re-reads an existing series.pvd, keeping frames up to `last_step` (for resumed runs).
   void reload(int last_step);
 
  private:
-  void write() const;
   std::filesystem::path dir_;
-  std::vector<std::pair<double, std::string>> frames_;
+  std::vector<run_format::SeriesEntry> entries_;
 };
-
-std::string frame_name(int step);  // "frames/frame_NNNNNN.vtu"
 
 }  // namespace pdp

@@ -2,7 +2,7 @@
 # the render tests run whole under a private Xvfb (with_xvfb.sh: like `xvfb-run -a`, without its
 # race for a display number with other Xvfb users); gtest_discover_tests could not list them.
 add_library(pdp_synthetic_run STATIC synthetic_run.cpp)
-target_link_libraries(pdp_synthetic_run PUBLIC pdp_base PRIVATE VTK::CommonCore
+target_link_libraries(pdp_synthetic_run PUBLIC pdp_base PRIVATE pdp_run_format VTK::CommonCore
   VTK::CommonDataModel VTK::IOXML)
 
 set(PDP_XVFB ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh)

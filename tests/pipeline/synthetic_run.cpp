@@ -1,5 +1,7 @@
 #include "synthetic_run.hpp"
 
+#include "io/run_format.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -8,7 +10,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -148,12 +149,6 @@ Ptr<vtkUnstructuredGrid> make_frame(const SyntheticRun& run, int k, int step) {
   add_scalar(fd, "dx", kDx);
   add_scalar(fd, "axial_stress_MPa", run.axial ? synthetic_stress(strain, run.tension) : 0.0);
   add_scalar(fd, "axial_strain", run.axial ? strain : 0.0);
-  if (!run.case_name.empty()) {
-    auto name = Ptr<vtkStringArray>::New();
-    name->SetName("case_name");
-    name->InsertNextValue(run.case_name);
-    fd->AddArray(name);
-  }
   return grid;
 }
 
@@ -183,6 +178,11 @@ void write_flaws(const fs::path& file, const SyntheticRun& run) {
 
 void write_synthetic_run(const fs::path& dir, const SyntheticRun& run) {
   fs::create_directories(dir / "frames");
+  if (!run.case_name.empty()) {
+    // time unit "s": what the frames of earlier synthetic runs implied
+    const run_format::RunIdentity id{run_format::kVersion, "", run.case_name, "", "", "s"};
+    std::ofstream(dir / run_format::kMarker) << run_format::run_json(id);
+  }
   std::ofstream pvd(dir / "series.pvd");
   pvd << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

@@ -13,7 +13,7 @@ struct SyntheticRun {
   int nx = 60;
   int ny = 120;
   double theta_deg = 60.0;       // flaw and crack band angle from the x axis
-  std::string case_name = "synthetic";  // empty: no case_name field (label from the folder)
+  std::string case_name = "synthetic";  // empty: no run.json (label from the folder)
   bool axial = true;             // false: traction case, axial stress zero throughout
   bool flaw_file = true;         // write flaws.vtp
   bool tension = false;          // axial strain and stress negative (docs/run-folder.md signs)

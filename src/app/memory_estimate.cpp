@@ -1,0 +1,97 @@
+#include "app/memory_estimate.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <cstdio>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+#include "core/stencil.hpp"
+
+namespace pdp::app {
+
+namespace {
+
+// Resident size of the program before the body: code and the libraries (VTK, gmsh, CGAL),
+// measured with /usr/bin/time on a tiny case.
+constexpr double kProgramBytes = 60e6;
+// gmsh's own memory per element while it meshes (measured: see docs/run-folder.md).
+constexpr double kGmshBytesPerElement = 2000;
+
+double polygon_area(const geometry::Polyline& outline) {
+  const auto& p = outline.points;
+  double a2 = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const auto& u = p[k];
+    const auto& v = p[(k + 1) % p.size()];
+    a2 += u[0] * v[1] - v[0] * u[1];
+  }
+  return 0.5 * std::abs(a2);
+}
+
+// Bytes per stored point of the arrays that live for the whole run: Body (x, y, volume,
+// family_volume, edge_nx, edge_ny: 6 doubles; region: 1 byte), Fields (8 doubles), Boundary's
+// free masks (2 doubles), ADR's previous force (2 doubles), the observables of a frame (one
+// double per scalar field asked for), and the frame's VTK copy (point 3 doubles, cell offset
+// and connectivity 2 x 8 bytes, type 1 byte, index 8 bytes, region 4 bytes, one double per
+// scalar field and three for the displacement).
+double point_bytes(const Case& kase) {
+  const int scalars = int(kase.output.has("damage")) + int(kase.output.has("bond_damage")) +
+                      int(kase.output.has("strain_energy_density"));
+  const bool adr = kase.solver.kind != "explicit";
+  return 6 * 8 + 1 + 8 * 8 + 2 * 8 + (adr ? 2 * 8 : 0) + scalars * 8 +
+         (3 * 8 + 2 * 8 + 1 + 8 + 4 + scalars * 8 + (kase.output.has("displacement") ? 24 : 0));
+}
+
+// Bytes per stored bond: the coefficient (double) and the law's history (two floats for the
+// irreversible rock law); a mesh also stores the neighbour (int32) and xi_x, xi_y, len, beta
+// (4 doubles), and its neighbour search holds one int32 per candidate while the bonds are made.
+double bond_bytes(const Case& kase) {
+  const bool history = kase.material.model == "rock" && kase.material.history != "elastic";
+  const double mesh = kase.grid.kind == "mesh" ? 4 + 4 * 8 + 4 : 0;
+  return 8 + (history ? 8 : 0) + mesh;
+}
+
+}  // namespace
+
+MemoryEstimate estimate_memory(const Case& kase, const CaseGeometry& geometry) {
+  const double dx = kase.grid.dx;
+  const Stencil st = Stencil::build(dx, kase.grid.m);
+  MemoryEstimate e;
+  if (kase.grid.kind == "mesh") {
+    // gmsh's elements have about dx^2 area each; a family holds about as many bonds as the
+    // uniform stencil.
+    e.points = std::int64_t(std::ceil(polygon_area(geometry.specimen.outline()) / (dx * dx)));
+    e.bonds = e.points * st.size();
+    e.meshing_bytes = kGmshBytesPerElement * double(e.points);
+  } else {
+    e.points = uniform_lattice(kase, geometry.specimen, st.reach).cells();
+    e.bonds = e.points * st.size();  // entry-major: every cell has a slot per stencil entry
+  }
+  e.bytes_per_point = point_bytes(kase);
+  e.bytes_per_bond = bond_bytes(kase);
+  const double body = e.bytes_per_point * double(e.points) + e.bytes_per_bond * double(e.bonds);
+  e.bytes = std::int64_t(kProgramBytes + std::max(body, e.meshing_bytes));
+  return e;
+}
+
+std::optional<std::int64_t> available_memory() {
+  std::ifstream in("/proc/meminfo");
+  std::string line;
+  long long kb = 0;
+  while (std::getline(in, line))
+    if (std::sscanf(line.c_str(), "MemAvailable: %lld kB", &kb) == 1) return std::int64_t(kb) * 1024;
+  return std::nullopt;
+}
+
+void check_memory(const MemoryEstimate& e, std::int64_t available) {
+  if (e.bytes <= available) return;
+  throw CaseError("grid.dx",
+                  fmt::format("this grid needs about {:.3g} GB ({} points, {} bonds) but {:.3g} GB "
+                              "of memory is available; raise grid.dx (memory falls with dx^2)",
+                              double(e.bytes) * 1e-9, e.points, e.bonds, double(available) * 1e-9));
+}
+
+}  // namespace pdp::app

@@ -1,0 +1,66 @@
+#include "app/output_folder.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "io/run_format.hpp"
+
+namespace pdp::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// True when `a` is `b` or a folder above it (both canonical).
+bool is_same_or_above(const fs::path& a, const fs::path& b) {
+  auto [ia, ib] = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+  return ia == a.end();
+}
+
+// Why `dir` must never be replaced, or empty when it may be.
+std::string protected_reason(const fs::path& dir) {
+  const fs::path d = fs::canonical(dir);
+  if (d == d.root_path()) return "the root folder";
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    std::error_code ec;
+    const fs::path h = fs::canonical(home, ec);
+    if (!ec && d == h) return "your home folder";
+    if (!ec && is_same_or_above(d, h)) return "a folder above your home folder";
+  }
+  const fs::path cwd = fs::canonical(fs::current_path());
+  if (d == cwd) return "the current folder";
+  if (is_same_or_above(d, cwd)) return "a folder above the current folder";
+  return {};
+}
+
+}  // namespace
+
+void claim_output_folder(const fs::path& dir, FolderKind kind, bool force) {
+  const bool run = kind == FolderKind::Run;
+  const char* what = run ? "run" : "study";
+  const char* marker = run ? run_format::kMarker : run_format::kStudyMarker;
+  if (!fs::exists(dir)) return;
+  if (!fs::is_directory(dir))
+    throw std::runtime_error(fmt::format("{} is a file, not a folder: choose another output folder with -o",
+                                         dir.string()));
+  if (fs::is_empty(dir)) return;
+  if (const std::string why = protected_reason(dir); !why.empty())
+    throw std::runtime_error(fmt::format(
+        "{} is {}: pdpipe never writes a {} into it or replaces it; choose another output folder with -o",
+        dir.string(), why, what));
+  if (!fs::is_regular_file(dir / marker))
+    throw std::runtime_error(fmt::format(
+        "{} is not empty and is not a pdpipe {} folder (it has no {}): not replacing it, even with "
+        "--force; choose another output folder with -o",
+        dir.string(), what, marker));
+  if (!force)
+    throw std::runtime_error(fmt::format(
+        "{} already holds a {}; use --force to replace it{}, or -o to choose another folder",
+        dir.string(), what, run ? ", --resume to continue it" : ""));
+  fs::remove_all(dir);
+}
+
+}  // namespace pdp::app

@@ -1,0 +1,35 @@
+// checkpoint.bin (docs/run-folder.md): the solver state of a run, for `pdpipe run --resume`.
+//   magic "PDPCKPT\n" (8 bytes), format version (uint32), header length (uint32), header (JSON:
+//   pdpipe version, case hash, points, bonds, step), payload (Simulation::write_checkpoint),
+//   payload length (uint64), CRC-32 of the payload (uint32); integers little-endian.
+// A reader refuses a file of another format version, of another case.toml (hash), of another
+// body (points, bonds) and one whose payload does not match its length or CRC.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+namespace pdp {
+
+inline constexpr std::uint32_t kCheckpointVersion = 2;
+
+struct CheckpointHeader {
+  std::string pdpipe_version;
+  std::string case_hash;  // run_format::text_hash of case.toml
+  std::int64_t points = 0, bonds = 0;  // stored (Body::n(), coef.size())
+  int step = 0;
+};
+
+// Writes the checkpoint atomically (atomic_file.hpp): payload(out) streams the state.
+void write_checkpoint_file(const std::filesystem::path& file, const CheckpointHeader& header,
+                           const std::function<void(std::ostream&)>& payload);
+// Checks the file against `expected` (case hash, points, bonds; pdpipe version and step are
+// not checked) and its CRC, then calls payload(in) on the payload; returns the file's header.
+CheckpointHeader read_checkpoint_file(const std::filesystem::path& file,
+                                      const CheckpointHeader& expected,
+                                      const std::function<void(std::istream&)>& payload);
+
+}  // namespace pdp

@@ -1,0 +1,90 @@
+// The run-folder format (docs/run-folder.md), owned here: file names, response.csv columns, the
+// format version, the run.json marker, and the one reader of series.pvd and of response.csv,
+// used both by `pdpipe run --resume` and by the pipeline. Depends on VTK's XML parser only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pdp::run_format {
+
+// Bumped whenever a file of the folder changes meaning; run.json and summary.json carry it.
+// 2: run.json marker; frames carry numbers only (case name and time unit in run.json);
+//    response.csv appended; checkpoint header with versions, case hash and CRC-32.
+inline constexpr int kVersion = 2;
+
+inline constexpr char kMarker[] = "run.json";  // marks a folder pdpipe made for a run
+inline constexpr char kStudyMarker[] = "study.json";  // marks a `pdpipe study` folder
+inline constexpr char kCase[] = "case.toml";
+inline constexpr char kSeries[] = "series.pvd";
+inline constexpr char kResponse[] = "response.csv";
+inline constexpr char kSummary[] = "summary.json";
+inline constexpr char kFlaws[] = "flaws.vtp";
+inline constexpr char kCheckpoint[] = "checkpoint.bin";
+inline constexpr char kFrames[] = "frames";
+inline constexpr char kImages[] = "images";
+
+// response.csv, in this order: step (-), time (s, or the load step for ADR), axial_strain (-),
+// axial_stress_MPa (MPa, compression positive), broken_bonds (directed bonds), damping (ADR),
+// residual (ADR), iterations (force evaluations in the step).
+inline constexpr std::array<const char*, 8> kResponseColumns = {
+    "step", "time", "axial_strain", "axial_stress_MPa", "broken_bonds", "damping", "residual",
+    "iterations"};
+
+const char* pdpipe_version();
+
+std::string frame_name(int step);  // "frames/frame_NNNNNN.vtu"
+// The step of a frame_name, or -1 when `file` is not one.
+int frame_step(std::string_view file);
+
+// run.json: the identity of the run, written when the folder is made.
+struct RunIdentity {
+  int format_version = kVersion;
+  std::string pdpipe_version;
+  std::string case_name;
+  std::string case_hash;  // of case.toml's bytes, 16 hex digits (FNV-1a 64)
+  std::string started;    // UTC, ISO 8601
+  std::string time_unit;  // of `time`: "s" (explicit dynamics) or "step" (ADR load steps)
+};
+std::string run_json(const RunIdentity& id);
+// Reads dir/run.json; throws naming the file when it is absent or malformed.
+RunIdentity read_run_json(const std::filesystem::path& dir);
+bool is_run_folder(const std::filesystem::path& dir);    // holds run.json
+bool is_study_folder(const std::filesystem::path& dir);  // holds study.json
+
+// FNV-1a 64 of `text`, as 16 hex digits: the identity of a case.toml.
+std::string text_hash(std::string_view text);
+std::string utc_now_iso8601();
+
+// One DataSet of series.pvd.
+struct SeriesEntry {
+  double time = 0;
+  std::string file;  // relative to the folder, as written
+  int step = -1;     // from the file name (frame_step)
+};
+// The DataSets of dir/series.pvd in file order; throws naming the file when it is absent or
+// not a VTK collection.
+std::vector<SeriesEntry> read_series(const std::filesystem::path& dir);
+// series.pvd text listing `entries`.
+std::string series_pvd(const std::vector<SeriesEntry>& entries);
+
+// A CSV table read by header name (response.csv).
+struct Table {
+  std::filesystem::path file;
+  std::vector<std::string> names;  // header order
+  std::map<std::string, std::vector<double>> columns;
+  std::size_t rows() const { return columns.empty() ? 0 : columns.begin()->second.size(); }
+  // The named column; throws naming the file and the column when it is absent.
+  const std::vector<double>& column(const std::string& name) const;
+};
+// Reads a CSV file of numbers with a header line. A last line without its newline is a row
+// whose append was cut short (a crash while writing) and is skipped; anything else malformed
+// throws naming the file and the line.
+Table read_table(const std::filesystem::path& file);
+
+}  // namespace pdp::run_format
