@@ -42,3 +42,9 @@ add_test(NAME paraview_states COMMAND bash ${PROJECT_SOURCE_DIR}/paraview/tests/
 # connection (paraview/README.md).
 set_tests_properties(paraview_states PROPERTIES FIXTURES_REQUIRED paraview_run TIMEOUT 300
   RUN_SERIAL TRUE ENVIRONMENT "PDP_PARAVIEW_PY=${PROJECT_BINARY_DIR}/paraview-py")
+
+# What the run folder keeps through --force, a full disk, kill -9, corruption, divergence and
+# too large grids; meshio reads its frames (docs/run-folder.md). Mounts a small tmpfs as root.
+add_test(NAME cli_run_folder_keeps
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_run_folder.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run_folder_keeps PROPERTIES TIMEOUT 300)

@@ -38,28 +38,29 @@ std::string protected_reason(const fs::path& dir) {
 
 }  // namespace
 
-void claim_output_folder(const fs::path& dir, FolderKind kind, bool force) {
-  const bool run = kind == FolderKind::Run;
-  const char* what = run ? "run" : "study";
-  const char* marker = run ? run_format::kMarker : run_format::kStudyMarker;
+void refuse_protected_folder(const fs::path& dir) {
+  if (const std::string why = protected_reason(dir); !why.empty())
+    throw std::runtime_error(fmt::format(
+        "{} is {}: pdpipe never replaces it; choose another output folder with -o", dir.string(), why));
+}
+
+void claim_output_folder(const fs::path& dir, bool force) {
   if (!fs::exists(dir)) return;
   if (!fs::is_directory(dir))
     throw std::runtime_error(fmt::format("{} is a file, not a folder: choose another output folder with -o",
                                          dir.string()));
   if (fs::is_empty(dir)) return;
-  if (const std::string why = protected_reason(dir); !why.empty())
+  refuse_protected_folder(dir);
+  if (!run_format::is_run_folder(dir))
     throw std::runtime_error(fmt::format(
-        "{} is {}: pdpipe never writes a {} into it or replaces it; choose another output folder with -o",
-        dir.string(), why, what));
-  if (!fs::is_regular_file(dir / marker))
-    throw std::runtime_error(fmt::format(
-        "{} is not empty and is not a pdpipe {} folder (it has no {}): not replacing it, even with "
+        "{} is not empty and is not a pdpipe run folder (it has no {}): not replacing it, even with "
         "--force; choose another output folder with -o",
-        dir.string(), what, marker));
+        dir.string(), run_format::kMarker));
   if (!force)
     throw std::runtime_error(fmt::format(
-        "{} already holds a {}; use --force to replace it{}, or -o to choose another folder",
-        dir.string(), what, run ? ", --resume to continue it" : ""));
+        "{} already holds a run; use --force to replace it, --resume to continue it, or -o to "
+        "choose another folder",
+        dir.string()));
   fs::remove_all(dir);
 }
 

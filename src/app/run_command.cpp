@@ -73,7 +73,7 @@ int run_command(const RunArgs& args) {
   } else {
     kase = args.case_file.empty() ? default_case() : load_case(args.case_file);
     dir = args.out.empty() ? fs::path("runs") / kase.name : args.out;
-    claim_output_folder(dir, FolderKind::Run, args.force);
+    claim_output_folder(dir, args.force);
   }
   const RunResult result = execute_run(kase, dir, args);
   return result.stopped ? 130 : 0;

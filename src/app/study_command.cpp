@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
 
@@ -64,6 +65,7 @@ std::string open_study(const StudyArgs& args, const std::string& base_toml) {
                                  "to choose another folder");
       return read_text(out / "convergence.csv");
     }
+    refuse_protected_folder(out);
     fs::remove_all(out);
   } else if (args.resume) {
     throw std::runtime_error(out.string() + " holds no study to resume");

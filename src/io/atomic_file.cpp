@@ -33,13 +33,14 @@ void write_fd(int fd, const fs::path& file, const char* s, std::size_t n) {
   }
 }
 
-void fsync_path(const fs::path& path, int flags) {
+// fsync of `path`; errors name `shown`.
+void fsync_path(const fs::path& path, int flags, const fs::path& shown) {
   const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
-  if (fd < 0) throw_write_error(path, errno);
+  if (fd < 0) throw_write_error(shown, errno);
   const int rc = ::fsync(fd), err = errno;
   ::close(fd);
   // Some file systems cannot sync a directory (EINVAL); the rename is then as durable as it gets.
-  if (rc != 0 && !(flags & O_DIRECTORY && err == EINVAL)) throw_write_error(path, err);
+  if (rc != 0 && !(flags & O_DIRECTORY && err == EINVAL)) throw_write_error(shown, err);
 }
 
 fs::path temp_name(const fs::path& file) {
@@ -55,7 +56,7 @@ void write_atomic_with(const fs::path& file, const std::function<void(const fs::
   try {
     write(temp);
     if (!fs::exists(temp)) throw WriteError("could not write " + file.string());
-    fsync_path(temp, O_RDONLY);
+    fsync_path(temp, O_RDONLY, file);
     std::error_code ec;
     fs::rename(temp, file, ec);
     if (ec) throw_write_error(file, ec.value());
@@ -64,7 +65,8 @@ void write_atomic_with(const fs::path& file, const std::function<void(const fs::
     fs::remove(temp, ignored);
     throw;
   }
-  fsync_path(file.parent_path().empty() ? fs::path(".") : file.parent_path(), O_RDONLY | O_DIRECTORY);
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  fsync_path(dir, O_RDONLY | O_DIRECTORY, dir);  // makes the rename durable
 }
 
 void write_file_atomic(const fs::path& file, std::string_view content) {
@@ -96,9 +98,9 @@ void AppendFile::sync() {
   if (::fsync(fd_) != 0) throw_write_error(file_, errno);
 }
 
-FdOutBuf::FdOutBuf(const fs::path& file) : file_(file) {
+FdOutBuf::FdOutBuf(const fs::path& file, const fs::path& shown) : file_(shown) {
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw_write_error(file, errno);
+  if (fd_ < 0) throw_write_error(shown, errno);
   setp(buf_, buf_ + sizeof buf_);
 }
 

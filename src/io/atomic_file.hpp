@@ -49,7 +49,8 @@ class AppendFile {
 // since reset_crc(): the checkpoint writer streams gigabytes through it without a copy.
 class FdOutBuf : public std::streambuf {
  public:
-  explicit FdOutBuf(const std::filesystem::path& file);  // creates or truncates
+  // Creates or truncates `file`; errors name `shown` (the final name of a temporary file).
+  FdOutBuf(const std::filesystem::path& file, const std::filesystem::path& shown);
   ~FdOutBuf() override;
   FdOutBuf(const FdOutBuf&) = delete;
   FdOutBuf& operator=(const FdOutBuf&) = delete;

@@ -42,7 +42,7 @@ void write_checkpoint_file(const fs::path& file, const CheckpointHeader& h,
   j["step"] = h.step;
   const std::string header = j.dump();
   write_atomic_with(file, [&](const fs::path& temp) {
-    FdOutBuf buf(temp);
+    FdOutBuf buf(temp, file);
     std::ostream out(&buf);
     out.exceptions(std::ios::badbit | std::ios::failbit);  // passes FdOutBuf's WriteError on
     out.write(kMagic, sizeof kMagic);

@@ -64,7 +64,6 @@ RunIdentity read_run_json(const fs::path& dir) {
 }
 
 bool is_run_folder(const fs::path& dir) { return fs::is_regular_file(dir / kMarker); }
-bool is_study_folder(const fs::path& dir) { return fs::is_regular_file(dir / kStudyMarker); }
 
 std::string text_hash(std::string_view text) {
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis and prime

@@ -19,7 +19,6 @@ namespace pdp::run_format {
 inline constexpr int kVersion = 2;
 
 inline constexpr char kMarker[] = "run.json";  // marks a folder pdpipe made for a run
-inline constexpr char kStudyMarker[] = "study.json";  // marks a `pdpipe study` folder
 inline constexpr char kCase[] = "case.toml";
 inline constexpr char kSeries[] = "series.pvd";
 inline constexpr char kResponse[] = "response.csv";
@@ -55,7 +54,6 @@ std::string run_json(const RunIdentity& id);
 // Reads dir/run.json; throws naming the file when it is absent or malformed.
 RunIdentity read_run_json(const std::filesystem::path& dir);
 bool is_run_folder(const std::filesystem::path& dir);    // holds run.json
-bool is_study_folder(const std::filesystem::path& dir);  // holds study.json
 
 // FNV-1a 64 of `text`, as 16 hex digits: the identity of a case.toml.
 std::string text_hash(std::string_view text);
