@@ -15,6 +15,7 @@ add_subdirectory(core)
 add_subdirectory(materials)
 add_subdirectory(geometry)
 add_subdirectory(pipeline)
+add_subdirectory(io)
 
 add_test(NAME cli_run_folder_refusals_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})

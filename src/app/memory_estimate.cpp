@@ -14,11 +14,14 @@ namespace pdp::app {
 
 namespace {
 
-// Resident size of the program before the body: code and the libraries (VTK, gmsh, CGAL),
-// measured with /usr/bin/time on a tiny case.
-constexpr double kProgramBytes = 60e6;
-// gmsh's own memory per element while it meshes (measured: see docs/run-folder.md).
-constexpr double kGmshBytesPerElement = 2000;
+// Resident size of the program before the body: code, libraries (VTK, gmsh, CGAL) and their
+// start-up allocations; measured (/usr/bin/time -v) as 77 MB on a case of 920 points.
+constexpr double kProgramBytes = 75e6;
+// gmsh's mesh of size dx has about 1.3 elements per dx^2 of area (1.21 and 1.29 measured on
+// cases/verification/disc-mesh.toml at dx = 0.5 and 1 mm) and holds about 1.7 kB per element,
+// not given back before the run ends (the same runs' peak resident sizes).
+constexpr double kMeshElementsPerCell = 1.3;
+constexpr double kGmshBytesPerElement = 1700;
 
 double polygon_area(const geometry::Polyline& outline) {
   const auto& p = outline.points;
@@ -61,9 +64,9 @@ MemoryEstimate estimate_memory(const Case& kase, const CaseGeometry& geometry) {
   const Stencil st = Stencil::build(dx, kase.grid.m);
   MemoryEstimate e;
   if (kase.grid.kind == "mesh") {
-    // gmsh's elements have about dx^2 area each; a family holds about as many bonds as the
-    // uniform stencil.
-    e.points = std::int64_t(std::ceil(polygon_area(geometry.specimen.outline()) / (dx * dx)));
+    // A family holds about as many bonds as the uniform stencil.
+    e.points = std::int64_t(
+        std::ceil(kMeshElementsPerCell * polygon_area(geometry.specimen.outline()) / (dx * dx)));
     e.bonds = e.points * st.size();
     e.meshing_bytes = kGmshBytesPerElement * double(e.points);
   } else {
@@ -73,7 +76,7 @@ MemoryEstimate estimate_memory(const Case& kase, const CaseGeometry& geometry) {
   e.bytes_per_point = point_bytes(kase);
   e.bytes_per_bond = bond_bytes(kase);
   const double body = e.bytes_per_point * double(e.points) + e.bytes_per_bond * double(e.bonds);
-  e.bytes = std::int64_t(kProgramBytes + std::max(body, e.meshing_bytes));
+  e.bytes = std::int64_t(kProgramBytes + body + e.meshing_bytes);
   return e;
 }
 

@@ -14,7 +14,7 @@ struct MemoryEstimate {
   std::int64_t points = 0;  // stored points: lattice cells incl. padding, or mesh elements
   std::int64_t bonds = 0;   // stored bonds: stencil entries x cells, or mesh families
   double bytes_per_point = 0, bytes_per_bond = 0;
-  double meshing_bytes = 0;  // gmsh, while it meshes (mesh grids only)
+  double meshing_bytes = 0;  // gmsh's (mesh grids only)
   std::int64_t bytes = 0;    // peak: everything above plus the program itself
 };
 MemoryEstimate estimate_memory(const Case& kase, const CaseGeometry& geometry);

@@ -33,14 +33,13 @@ void write_fd(int fd, const fs::path& file, const char* s, std::size_t n) {
   }
 }
 
-// fsync of `path`; errors name `shown`.
-void fsync_path(const fs::path& path, int flags, const fs::path& shown) {
-  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+// fsync of the file `path`; errors name `shown`.
+void fsync_path(const fs::path& path, const fs::path& shown) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw_write_error(shown, errno);
   const int rc = ::fsync(fd), err = errno;
   ::close(fd);
-  // Some file systems cannot sync a directory (EINVAL); the rename is then as durable as it gets.
-  if (rc != 0 && !(flags & O_DIRECTORY && err == EINVAL)) throw_write_error(shown, err);
+  if (rc != 0) throw_write_error(shown, err);
 }
 
 fs::path temp_name(const fs::path& file) {
@@ -56,7 +55,7 @@ void write_atomic_with(const fs::path& file, const std::function<void(const fs::
   try {
     write(temp);
     if (!fs::exists(temp)) throw WriteError("could not write " + file.string());
-    fsync_path(temp, O_RDONLY, file);
+    fsync_path(temp, file);
     std::error_code ec;
     fs::rename(temp, file, ec);
     if (ec) throw_write_error(file, ec.value());
@@ -65,8 +64,8 @@ void write_atomic_with(const fs::path& file, const std::function<void(const fs::
     fs::remove(temp, ignored);
     throw;
   }
-  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  fsync_path(dir, O_RDONLY | O_DIRECTORY, dir);  // makes the rename durable
+  // The folder is not synced after the rename: a rename lost in a power cut leaves the file's
+  // previous version, complete too, and syncing the folder would double the cost of a frame.
 }
 
 void write_file_atomic(const fs::path& file, std::string_view content) {

@@ -67,6 +67,11 @@ grep -q "is your home folder" "$work/err.txt" || fail "unclear refusal of HOME: 
 [ -s "$work/cwd/notes.txt" ] || fail "a refused --force deleted files"
 if run "$work/small.toml" -o / --force 2> "$work/err.txt"; then fail "-o / ran"; fi
 grep -q "^pdpipe: / is the root folder" "$work/err.txt" || fail "unclear refusal of /: $(cat "$work/err.txt")"
+# pdpipe study: the same rule, with its own marker (study.json).
+mkdir -p "$work/notstudy" && echo precious > "$work/notstudy/notes.txt"
+if "$pdpipe" study "$work/small.toml" -o "$work/notstudy" --force 2> "$work/err.txt"; then fail "study --force replaced a folder"; fi
+grep -q "is not a pdpipe study folder (it has no study.json)" "$work/err.txt" || fail "unclear study refusal: $(cat "$work/err.txt")"
+[ -s "$work/notstudy/notes.txt" ] || fail "study --force deleted a user's file"
 echo x > "$work/afile"
 if run "$work/small.toml" -o "$work/afile" --force 2> "$work/err.txt"; then fail "-o FILE ran"; fi
 grep -q "afile is a file, not a folder" "$work/err.txt" || fail "unclear refusal of a file: $(cat "$work/err.txt")"
@@ -140,6 +145,11 @@ if run "$work/huge.toml" -o "$work/huge" 2> "$work/err.txt"; then fail "a grid b
 grep -q "grid.dx: this grid needs about .* GB .* of memory is available; raise grid.dx" "$work/err.txt" ||
   fail "unclear memory refusal: $(cat "$work/err.txt")"
 [ ! -e "$work/huge" ] || fail "a refused grid left a run folder"
+# The same for a mesh grid, before gmsh meshes anything.
+sed -e 's/^dx = .*/dx = 1e-6/' -e "s|^geo = \"|geo = \"$src/cases/verification/|" \
+    "$src/cases/verification/disc-mesh.toml" > "$work/huge-mesh.toml"
+if run "$work/huge-mesh.toml" -o "$work/huge-mesh" 2> "$work/err.txt"; then fail "a mesh beyond memory ran"; fi
+grep -q "grid.dx: this grid needs about .* GB" "$work/err.txt" || fail "unclear mesh memory refusal: $(cat "$work/err.txt")"
 grep -q '"memory_estimate_bytes"' "$work/full/summary.json" || fail "summary.json lacks memory_estimate_bytes"
 
 # 7. meshio reads every frame of a run (numbers only in their field data).

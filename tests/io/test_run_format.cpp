@@ -1,0 +1,95 @@
+// The run-folder format's readers and checked writers (io/run_format.hpp, io/atomic_file.hpp).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/atomic_file.hpp"
+#include "io/run_format.hpp"
+
+namespace fs = std::filesystem;
+namespace rf = pdp::run_format;
+
+namespace {
+
+fs::path work(const std::string& name) {
+  const fs::path dir = fs::path(PDP_BINARY_DIR) / "test-run-format" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(RunFormat, FrameNamesRoundTrip) {
+  EXPECT_EQ(rf::frame_name(1200), "frames/frame_001200.vtu");
+  EXPECT_EQ(rf::frame_step(rf::frame_name(1200)), 1200);
+  EXPECT_EQ(rf::frame_step(rf::frame_name(12345678)), 12345678);
+  EXPECT_EQ(rf::frame_step("frames/frame_12x.vtu"), -1);
+  EXPECT_EQ(rf::frame_step("points.vtu"), -1);
+}
+
+TEST(RunFormat, TableSkipsAnAppendCutShort) {
+  const fs::path file = work("table") / "response.csv";
+  std::ofstream(file) << "step,time\n1,0.5\n2,1.0\n3,1.";  // the last append was cut short
+  const rf::Table t = rf::read_table(file);
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.column("time")[1], 1.0);
+  EXPECT_THROW(t.column("stress"), std::runtime_error);
+}
+
+TEST(RunFormat, TableRefusesARowOfTheWrongWidth) {
+  const fs::path file = work("table-bad") / "response.csv";
+  std::ofstream(file) << "step,time\n1,0.5\n2\n";
+  EXPECT_THROW(rf::read_table(file), std::runtime_error);
+}
+
+TEST(RunFormat, SeriesRoundTrip) {
+  const fs::path dir = work("series");
+  const std::vector<rf::SeriesEntry> entries = {{0.0, rf::frame_name(0), 0},
+                                                {1e-5 / 3, rf::frame_name(500), 500}};
+  std::ofstream(dir / rf::kSeries) << rf::series_pvd(entries);
+  const auto back = rf::read_series(dir);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].time, 1e-5 / 3);  // times survive the text exactly
+  EXPECT_EQ(back[1].step, 500);
+  EXPECT_EQ(back[1].file, "frames/frame_000500.vtu");
+}
+
+TEST(RunFormat, RunJsonRoundTrip) {
+  const fs::path dir = work("run-json");
+  EXPECT_FALSE(rf::is_run_folder(dir));
+  const rf::RunIdentity id{rf::kVersion, "0.1.0", "a case", rf::text_hash("x"), "2026-01-01T00:00:00Z", "s"};
+  std::ofstream(dir / rf::kMarker) << rf::run_json(id);
+  EXPECT_TRUE(rf::is_run_folder(dir));
+  const rf::RunIdentity back = rf::read_run_json(dir);
+  EXPECT_EQ(back.case_name, "a case");
+  EXPECT_EQ(back.case_hash, id.case_hash);
+  EXPECT_EQ(back.time_unit, "s");
+}
+
+TEST(AtomicFile, FullDiskIsNamed) {
+  // /dev/full fails every write with ENOSPC.
+  pdp::AppendFile full("/dev/full");
+  try {
+    full.append("row\n");
+    FAIL() << "a write to /dev/full succeeded";
+  } catch (const pdp::WriteError& e) {
+    EXPECT_STREQ(e.what(), "disk full writing /dev/full");
+  }
+}
+
+TEST(AtomicFile, FailedWriteLeavesNoFile) {
+  const fs::path dir = work("atomic");
+  const fs::path file = dir / "a.txt";
+  pdp::write_file_atomic(file, "first\n");
+  EXPECT_THROW(pdp::write_atomic_with(file, [](const fs::path& temp) {
+                 std::ofstream(temp) << "half";
+                 throw pdp::WriteError("simulated");
+               }),
+               pdp::WriteError);
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "first");  // the previous version stays
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temp
+}
