@@ -160,9 +160,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const double checkpoint_every_s = 60 * checkpoint_minutes(args, kDefaultCheckpointMinutes);
   Progress progress(kase.name, first, last, args.quiet);
   const auto t_loop = clock::now();
-  // The first frame of this invocation is checkpointed at once (a crash in the first minutes
-  // loses at most one frame interval), later ones every checkpoint_every_s.
-  std::optional<clock::time_point> last_checkpoint;
+  // The first frame after the start is checkpointed at once (a crash in the first minutes then
+  // loses at most one frame interval), and then every checkpoint_every_s.
+  bool checkpointed = false;
+  auto last_checkpoint = t_loop;
   bool stopped = false;
   std::string diverged;
   long force_evaluations = 0;
@@ -180,9 +181,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     progress.update(rec);
     const bool frame = (out.every > 0 && rec.step % out.every == 0) || rec.step == last;
     if (frame) write_frame_of(rec);
-    const bool due = last_checkpoint ? seconds_since(*last_checkpoint) > checkpoint_every_s : frame;
+    const bool due = (frame && !checkpointed) || seconds_since(last_checkpoint) > checkpoint_every_s;
     if ((g_stop_requested || due) && rec.step < last) {
       write_checkpoint();
+      checkpointed = true;
       last_checkpoint = clock::now();
       if (g_stop_requested) {
         stopped = true;
