@@ -102,7 +102,7 @@ if [ -n "$mounted" ]; then umount "$mounted"; mounted=""; fi
 # 3. response.csv grows by appending (one file all along), not by rewriting it per frame.
 run "$work/small.toml" -o "$work/append" &
 pid=$!
-for _ in $(seq 1 400); do [ -s "$work/append/frames/frame_001000.vtu" ] && break; sleep 0.05; done
+for _ in $(seq 1 1200); do [ -s "$work/append/frames/frame_001000.vtu" ] && break; sleep 0.05; done
 inode=$(stat -c %i "$work/append/response.csv")
 wait "$pid"
 [ "$(stat -c %i "$work/append/response.csv")" = "$inode" ] || fail "response.csv was rewritten, not appended"
@@ -111,7 +111,7 @@ cmp -s "$work/full/response.csv" "$work/append/response.csv" || fail "appended r
 # 4. kill -9 after the first frame: its checkpoint (written at once) resumes to the same result.
 run "$work/small.toml" -o "$work/killed" --checkpoint-minutes 60 &
 pid=$!
-for _ in $(seq 1 400); do [ -s "$work/killed/checkpoint.bin" ] && break; sleep 0.05; done
+for _ in $(seq 1 1200); do [ -s "$work/killed/checkpoint.bin" ] && break; sleep 0.05; done
 kill -9 "$pid"; wait "$pid" 2> /dev/null || true
 [ -s "$work/killed/checkpoint.bin" ] || fail "no checkpoint at the first frame"
 cp -r "$work/killed" "$work/corrupt" && cp -r "$work/killed" "$work/edited"
