@@ -67,10 +67,14 @@ grep -q "is your home folder" "$work/err.txt" || fail "unclear refusal of HOME: 
 [ -s "$work/cwd/notes.txt" ] || fail "a refused --force deleted files"
 if run "$work/small.toml" -o / --force 2> "$work/err.txt"; then fail "-o / ran"; fi
 grep -q "^pdpipe: / is the root folder" "$work/err.txt" || fail "unclear refusal of /: $(cat "$work/err.txt")"
-# pdpipe study: the same rule, with its own marker (study.json).
+# pdpipe study: a folder of something else is kept, and a study folder (convergence.csv) is
+# not replaced while it is the current folder.
 mkdir -p "$work/notstudy" && echo precious > "$work/notstudy/notes.txt"
 if "$pdpipe" study "$work/small.toml" -o "$work/notstudy" --force 2> "$work/err.txt"; then fail "study --force replaced a folder"; fi
-grep -q "is not a pdpipe study folder (it has no study.json)" "$work/err.txt" || fail "unclear study refusal: $(cat "$work/err.txt")"
+grep -q "holds no study" "$work/err.txt" || fail "unclear study refusal: $(cat "$work/err.txt")"
+cp "$work/notstudy/notes.txt" "$work/notstudy/convergence.csv"
+if (cd "$work/notstudy" && "$pdpipe" study "$work/small.toml" -o . --force) 2> "$work/err.txt"; then fail "study -o . --force ran"; fi
+grep -q "is the current folder" "$work/err.txt" || fail "unclear study refusal of .: $(cat "$work/err.txt")"
 [ -s "$work/notstudy/notes.txt" ] || fail "study --force deleted a user's file"
 echo x > "$work/afile"
 if run "$work/small.toml" -o "$work/afile" --force 2> "$work/err.txt"; then fail "-o FILE ran"; fi
