@@ -17,8 +17,12 @@ struct RunArgs {
   std::vector<std::string> sets;  // --set KEY=VALUE overrides
   int threads = 0;
   bool quiet = false, force = false, resume = false, render = true, use_default = false;
+  std::optional<double> checkpoint_minutes;  // --checkpoint-minutes; unset: the case's
 };
 int run_command(const RunArgs& args);
+
+// Wall-clock minutes between checkpoints: --checkpoint-minutes when given, else case_minutes.
+double checkpoint_minutes(const RunArgs& args, double case_minutes);
 
 // Runs a loaded case into `dir` (which must be new or hold the checkpoint of args.resume).
 struct RunResult {

@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("!--no-render", run.render, "Skip the images at the end");
   run_cmd->add_option("--set", run.sets, "Override a key of the case, e.g. --set grid.dx=1e-3 (repeatable; validated like the file)")->allow_extra_args(false);
   run_cmd->add_flag("--default", run.use_default, "Run the built-in default case (as with no CASE)");
+  run_cmd->add_option("--checkpoint-minutes", run.checkpoint_minutes,
+                      "Wall-clock minutes between checkpoints after the first frame (default: output.checkpoint_minutes)")
+      ->check(CLI::PositiveNumber);
 
   bool keys_markdown = false;
   auto* keys_cmd = app.add_subcommand("keys", "List every case-file key: unit, default, allowed values, meaning");
