@@ -18,6 +18,29 @@ if(PDP_NATIVE)
   string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
+
+# ccache where installed (scripts/install-deps.sh): the sanitizer and fuzz builds of CI, and
+# rebuilds, then compile only what changed. A launcher given by the user or the environment wins.
+find_program(PDP_CCACHE ccache)
+if(PDP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER})
+  set(CMAKE_C_COMPILER_LAUNCHER ${PDP_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PDP_CCACHE})
+endif()
+
+# CI's builds (scripts/test.sh): -Werror, a build of the unit tests under AddressSanitizer and
+# UndefinedBehaviorSanitizer, and (clang only) the libFuzzer harness of the case loader.
+option(PDP_WERROR "Treat compiler warnings as errors" OFF)
+option(PDP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(PDP_FUZZ "Build the libFuzzer harness of the case loader (clang; implies the sanitizers)" OFF)
+if(PDP_SANITIZE OR PDP_FUZZ)
+  # Any UB report fails the test (no recovery); frame pointers give readable stacks.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PDP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -38,12 +61,25 @@ set_target_properties(gmsh::gmsh PROPERTIES IMPORTED_LOCATION "${GMSH_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
 
 set(PDP_WARNINGS -Wall -Wextra -Wpedantic)
+if(PDP_WERROR)
+  list(APPEND PDP_WARNINGS -Werror)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(geometry)
 add_subdirectory(pipeline)
 add_subdirectory(src/app)
 add_subdirectory(bench)
+
+# `cmake --install build --prefix DIR`: the program in DIR/bin, and in DIR/share/pdpipe what a
+# user works with next to it: the cases, the ParaView states and views.py, the docs.
+set(pdp_share ${CMAKE_INSTALL_DATADIR}/pdpipe)
+install(DIRECTORY cases DESTINATION ${pdp_share})
+install(DIRECTORY docs DESTINATION ${pdp_share})
+install(FILES README.md DESTINATION ${pdp_share})
+# paraview/'s tests and the template rebuild (which needs them) stay in the source tree.
+install(DIRECTORY paraview DESTINATION ${pdp_share} USE_SOURCE_PERMISSIONS
+  PATTERN tests EXCLUDE PATTERN make_templates.sh EXCLUDE)
 
 # Not CTest's BUILD_TESTING: a dependency's config caches it OFF.
 option(PDP_TESTS "Build the test suite" ON)

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "materials/pmb.hpp"
 #include "materials/rock.hpp"
 #include "core/kind_names.hpp"

@@ -8,7 +8,7 @@
 //    onto an edge, notches, are not supported);
 //  * two flaws may not touch or overlap: their footprints (the removed region, or the curve of
 //    a width-0 cut) share no point. Flaws closer than a horizon are allowed.
-#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <fmt/core.h>
 
 #include <cmath>
@@ -113,7 +113,7 @@ Flaws Flaws::from_specs(const std::vector<FlawSpec>& specs, const Specimen& spec
     auto s = make_flaw_shape(f, fmt::format("flaw[{}]", i));
     if (!s.region.empty()) {
       const auto poly = to_cgal(s.region);
-      if (!CGAL::Polygon_2<Kernel>(poly.begin(), poly.end()).is_simple())
+      if (!CGAL::is_simple_2(poly.begin(), poly.end(), kTraits))
         throw CaseError(key_of(i, "width"),
                         describe(i, f) + ": its faces cross each other; use a smaller width");
     }

@@ -1,6 +1,6 @@
 #include "geometry/gmsh_outline.hpp"
 
-#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <fmt/core.h>
 #include <gmsh.h>
 
@@ -124,9 +124,9 @@ Polyline read_gmsh_outline(const std::filesystem::path& file) {
   }
 
   const auto cp = to_cgal(pts);
-  CGAL::Polygon_2<Kernel> poly(cp.begin(), cp.end());
-  if (!poly.is_simple()) fail(file, "the outline crosses itself");
-  if (poly.orientation() == CGAL::CLOCKWISE) std::reverse(pts.begin(), pts.end());
+  if (!CGAL::is_simple_2(cp.begin(), cp.end(), kTraits)) fail(file, "the outline crosses itself");
+  if (CGAL::orientation_2(cp.begin(), cp.end(), kTraits) == CGAL::CLOCKWISE)
+    std::reverse(pts.begin(), pts.end());
   return {std::move(pts), true};
 }
 

@@ -6,6 +6,8 @@ packages=(
   libvtk9-dev libeigen3-dev libcgal-dev libgmsh-dev gmsh
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
+  ccache           # rebuilds, and CI's second (sanitizer) build
+  clang-14 libclang-rt-14-dev libomp-14-dev  # the libFuzzer build of the case loader (scripts/fuzz.sh)
   xvfb xauth       # off-screen renders: Debian's VTK is X11/GLX only
   paraview         # the ParaView state checks (pvpython comes from python3-paraview, unpacked)
 )

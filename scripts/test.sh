@@ -1,8 +1,19 @@
 #!/usr/bin/env bash
-# The whole test suite from a fresh clone: install what is missing, build, run ctest.
+# The whole test suite from a fresh clone (what CI runs): install what is missing, build with
+# -Werror, run ctest; then the unit tests again under ASan + UBSan, and a short fuzz run of the
+# case loader. Prints the time of each stage at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-scripts/build.sh
-cd build
-ctest --output-on-failure -j2 --timeout 900
+times=()
+stage() {  # NAME COMMAND...: runs it, notes its wall time
+  local name=$1 t0=$SECONDS
+  shift
+  "$@"
+  times+=("$name $((SECONDS - t0)) s")
+}
+stage install-deps scripts/install-deps.sh
+stage build scripts/build.sh -DPDP_WERROR=ON
+stage ctest bash -c "cd build && ctest --output-on-failure -j2 --timeout 900"
+stage sanitizers scripts/test-sanitizers.sh
+stage fuzz scripts/fuzz.sh 30
+printf 'test: ok; %s\n' "$(IFS=,; echo "${times[*]}" | sed 's/,/, /g')"

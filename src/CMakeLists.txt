@@ -1,13 +1,13 @@
+# The layers of pdpipe (docs/architecture.md), lowest first; each library links only the layers
+# below it, and tests/layers/check_layers.cmake fails on an #include that points upward.
 add_library(pdp_base INTERFACE)
 # Includes read "core/...", "solvers/..." (from src/) and "geometry/...", "pipeline/..." (from the top).
 target_include_directories(pdp_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_features(pdp_base INTERFACE cxx_std_20)
 target_compile_options(pdp_base INTERFACE ${PDP_WARNINGS})
 
-add_library(pdp_core STATIC)
-target_link_libraries(pdp_core PUBLIC pdp_base pdp_geometry OpenMP::OpenMP_CXX fmt::fmt
-  PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-add_subdirectory(core)
-add_subdirectory(materials)
-add_subdirectory(solvers)
-add_subdirectory(io)
+add_subdirectory(core)       # pdp_core: case types, errors, body, stencil, surface correction
+add_subdirectory(materials)  # pdp_materials: bond laws
+add_subdirectory(solvers)    # pdp_solvers: force loop, boundary, integrators, simulation
+add_subdirectory(model)      # pdp_model: the body of a case (core + geometry)
+add_subdirectory(io)         # pdp_case_io: case files; pdp_io: run folder files

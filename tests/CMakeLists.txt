@@ -1,20 +1,32 @@
 include(GoogleTest)
-# pdp_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its tests registered with ctest.
+# pdp_test(NAME SOURCES... LIBS ... [LABEL L]): one GoogleTest executable, its tests registered
+# with ctest under label L (default "unit"). The target unit_tests builds every "unit" test: the
+# suite CI runs again under the sanitizers (scripts/test.sh).
+add_custom_target(unit_tests)
 function(pdp_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
+  if(T_LABEL STREQUAL unit)
+    add_dependencies(unit_tests ${name})
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PDP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # One thread per test: ctest runs tests side by side, and oversubscribed OpenMP spins.
   # Tests of thread counts set their own.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS ${T_LABEL})
 endfunction()
 
 add_subdirectory(core)
 add_subdirectory(materials)
 add_subdirectory(geometry)
 add_subdirectory(pipeline)
+add_subdirectory(fuzz)
+add_subdirectory(build)
 
 add_test(NAME cli_run_folder_refusals_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})

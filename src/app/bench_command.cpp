@@ -9,8 +9,8 @@
 #include <omp.h>
 
 #include "app/commands.hpp"
-#include "core/build_body.hpp"
 #include "core/kind_names.hpp"
+#include "model/build_body.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp::app {

@@ -1,7 +1,7 @@
 // The geometry and body of a loaded case, with geometry errors reported against the case file.
 #pragma once
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 
 namespace pdp::app {
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "app/commands.hpp"
+#include "app/version.hpp"
 #include "io/case_schema.hpp"
 #include "pipeline/image_diff.hpp"
 #include "pipeline/pipeline.hpp"
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
   using namespace pdp::app;
   CLI::App app{"pdpipe: crack growth in rock-like materials with bond-based peridynamics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("pdpipe ") + pdpipe_version() + " (commit " +
+                                        git_commit() + ")");
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "Run a case (the built-in default when none is given)");

@@ -12,7 +12,8 @@
 #include "app/case_body.hpp"
 #include "app/commands.hpp"
 #include "app/progress.hpp"
-#include "core/build_body.hpp"
+#include "app/version.hpp"
+#include "model/build_body.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
@@ -191,6 +192,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const Peak peak = find_peak(rows, sim->load().sense());
   nlohmann::ordered_json j;
   j["case"] = kase.name;
+  j["pdpipe_version"] = pdpipe_version();
+  j["git_commit"] = git_commit();
   j["status"] = stopped          ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")"
                 : ended.empty() ? "finished"
                                 : "ended past failure: " + ended;

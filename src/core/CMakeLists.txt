@@ -1,1 +1,2 @@
-target_sources(pdp_core PRIVATE stencil.cpp body.cpp build_body.cpp surface_correction.cpp)
+add_library(pdp_core STATIC stencil.cpp body.cpp surface_correction.cpp)
+target_link_libraries(pdp_core PUBLIC pdp_base OpenMP::OpenMP_CXX fmt::fmt)

@@ -1,2 +1,2 @@
-# sources of pdp_core in src/materials
-target_sources(pdp_core PRIVATE rock.cpp bondlaw_table.cpp)
+add_library(pdp_materials STATIC rock.cpp bondlaw_table.cpp)
+target_link_libraries(pdp_materials PUBLIC pdp_core)

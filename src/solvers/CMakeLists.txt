@@ -1,2 +1,3 @@
-target_sources(pdp_core PRIVATE loads/load.cpp loads/displacement_layers.cpp
+add_library(pdp_solvers STATIC loads/load.cpp loads/displacement_layers.cpp
   loads/edge_traction.cpp force_model.cpp explicit.cpp adr.cpp simulation.cpp)
+target_link_libraries(pdp_solvers PUBLIC pdp_materials pdp_core)

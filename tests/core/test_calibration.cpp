@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "core/micromodulus.hpp"
 #include "core/surface_correction.hpp"
 

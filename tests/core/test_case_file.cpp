@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 
 namespace pdp {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <omp.h>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/run.hpp"

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 #include "io/run_table.hpp"
 #include "solvers/run.hpp"

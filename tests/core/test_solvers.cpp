@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "core/errors.hpp"
 #include "io/case_toml.hpp"
 #include "solvers/run.hpp"

@@ -1,4 +1,4 @@
-# tests of materials
-pdp_test(test_rock_law SOURCES test_rock_envelope.cpp test_rock_law.cpp LIBS pdp_core)
-pdp_test(test_bondlaw_table SOURCES test_bondlaw_table.cpp LIBS pdp_core)
-pdp_test(test_pmb_law SOURCES test_pmb_law.cpp LIBS pdp_base)
+# tests of the bond laws
+pdp_test(test_rock_law SOURCES test_rock_envelope.cpp test_rock_law.cpp LIBS pdp_materials)
+pdp_test(test_bondlaw_table SOURCES test_bondlaw_table.cpp LIBS pdp_materials)
+pdp_test(test_pmb_law SOURCES test_pmb_law.cpp LIBS pdp_materials)

@@ -21,7 +21,7 @@ endfunction()
 pdp_render_test(test_pipeline_render test_render_run.cpp)
 pdp_render_test(test_pipeline_compare test_compare_runs.cpp)
 pdp_test(test_pipeline_image_diff SOURCES test_image_diff.cpp LIBS pdp_pipeline VTK::CommonCore
-  VTK::CommonDataModel)
+  VTK::CommonDataModel LABEL pipeline)
 
 # The tool behind update_references.sh; never run by ctest.
 add_executable(pipeline_make_references make_references.cpp)

@@ -1,4 +1,4 @@
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 
 #include <algorithm>
 #include <array>

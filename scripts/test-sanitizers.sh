@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The unit tests (ctest label "unit": core, materials, geometry, the case loader and its fuzz
+# corpus) built in build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer, and run.
+# Any report fails the test. The render and ParaView tests are left out: they drive
+# uninstrumented VTK/OpenGL/X libraries and ParaView's interpreter under Xvfb, where the
+# sanitizers find nothing of ours and slow the runs several-fold (docs/architecture.md).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-asan
+# -O1: the solver tests stay quick; no NDEBUG, so assertions stay on.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DPDP_SANITIZE=ON -DPDP_WERROR=ON > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
+cmake --build "$build" -j"$(nproc)" --target unit_tests >> "$build.log" 2>&1 ||
+  { tail -n 60 "$build.log"; exit 1; }
+echo "sanitizer build: ok (log in $build.log)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+cd "$build"
+ctest -L unit --output-on-failure -j2 --timeout 900
