@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdlib>
 
 #include <fmt/format.h>
@@ -9,7 +10,10 @@ namespace pdp {
 
 namespace {
 // The fewest significant digits that read back as the same double (1e+10, not 10000000000).
+// -0.0 is written "-0.0": "-0" would read back as the integer 0, losing the sign (found by
+// tests/fuzz).
 std::string num(double v) {
+  if (v == 0 && std::signbit(v)) return "-0.0";
   for (int p = 1; p < 17; ++p) {
     const std::string t = fmt::format("{:.{}g}", v, p);
     if (std::strtod(t.c_str(), nullptr) == v) return t;
