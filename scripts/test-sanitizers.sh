@@ -7,9 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
-# -O1: the solver tests stay quick; no NDEBUG, so assertions stay on.
+# -O1: the solver tests stay quick; no NDEBUG, so assertions stay on. No -Werror: under the
+# sanitizers g++ 12 warns falsely (-Wmaybe-uninitialized in <regex>, <functional>); the Release
+# build is the one held warning-free.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DPDP_SANITIZE=ON -DPDP_WERROR=ON > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
+  -DPDP_SANITIZE=ON -DPDP_WERROR=OFF > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
 cmake --build "$build" -j"$(nproc)" --target unit_tests >> "$build.log" 2>&1 ||
   { tail -n 60 "$build.log"; exit 1; }
 echo "sanitizer build: ok (log in $build.log)"
