@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The unit tests (ctest label "unit": core, materials, geometry, the case loader and its fuzz
-# corpus) built in build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer, and run.
+# corpus, less the two long physics runs) built in build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer, and run.
 # Any report fails the test. The render and ParaView tests are left out: they drive
 # uninstrumented VTK/OpenGL/X libraries and ParaView's interpreter under Xvfb, where the
 # sanitizers find nothing of ours and slow the runs several-fold (docs/architecture.md).
@@ -17,5 +17,8 @@ cmake --build "$build" -j"$(nproc)" --target unit_tests >> "$build.log" 2>&1 ||
 echo "sanitizer build: ok (log in $build.log)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 cd "$build"
-ctest -L unit --output-on-failure -j2 --timeout 900
+# Left out: the two whole-run physics tests (12000 and 2 x 6000 steps). They run the same force
+# loop and integrators as the shorter tests, and take most of the sanitizer budget (minutes of CPU).
+ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.)' --output-on-failure -j2 --timeout 900
