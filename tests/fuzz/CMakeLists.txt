@@ -5,7 +5,8 @@ set(pdp_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_executable(fuzz_corpus_replay replay_corpus.cpp fuzz_case_loader.cpp)
 target_link_libraries(fuzz_corpus_replay PRIVATE pdp_case_io)
 add_dependencies(unit_tests fuzz_corpus_replay)
-add_test(NAME fuzz_corpus COMMAND fuzz_corpus_replay ${pdp_corpus})
+# The malformed cases of tests/data/bad-cases are replayed too.
+add_test(NAME fuzz_corpus COMMAND fuzz_corpus_replay ${pdp_corpus} ${PROJECT_SOURCE_DIR}/tests/data/bad-cases)
 set_tests_properties(fuzz_corpus PROPERTIES LABELS unit TIMEOUT 120)
 
 if(PDP_FUZZ)
