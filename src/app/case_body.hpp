@@ -3,7 +3,7 @@
 
 #include <functional>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 
 namespace pdp::app {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 
 namespace pdp::app {
 

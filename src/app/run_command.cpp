@@ -15,7 +15,8 @@
 #include "app/memory_estimate.hpp"
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
-#include "core/build_body.hpp"
+#include "app/version.hpp"
+#include "model/build_body.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
@@ -219,6 +220,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   nlohmann::ordered_json j;
   j["format_version"] = rf::kVersion;
   j["case"] = kase.name;
+  j["pdpipe_version"] = pdpipe_version();
+  j["git_commit"] = git_commit();
   j["status"] = status;
   if (!diverged.empty()) j["error"] = diverged;
   j["points"] = points;
