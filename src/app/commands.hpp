@@ -60,6 +60,8 @@ struct BondlawArgs {
   std::string case_file;
   std::optional<double> from, to;
   int n = 401;
+  bool fracture_energy = false;       // print G_F instead of the table
+  std::optional<double> target_gf;    // print the beta_t giving this G_F (J/m^2) instead
 };
 int bondlaw_command(const BondlawArgs& args);
 

@@ -73,6 +73,12 @@ int main(int argc, char** argv) {
   law_cmd->add_option("--from", law.from, "First stretch (default: a little below the compressive fracture stretch)");
   law_cmd->add_option("--to", law.to, "Last stretch (default: a little above the tensile fracture stretch)");
   law_cmd->add_option("--n", law.n, "Number of rows")->check(CLI::Range(1, 10000000));
+  auto* law_gf = law_cmd->add_flag("--fracture-energy", law.fracture_energy,
+                                   "Print the fracture energy G_F (J/m^2) of the case instead of the table");
+  law_cmd->add_option("--target-gf", law.target_gf,
+                      "Print the beta_t that gives this G_F (J/m^2), other parameters kept")
+      ->check(CLI::PositiveNumber)
+      ->excludes(law_gf);
 
   StudyArgs study;
   auto* study_cmd = app.add_subcommand("study", "Convergence study (paper Figs. 9-10): the case at several horizons (m fixed) and several m (horizon fixed)");

@@ -1,2 +1,2 @@
 # sources of pdp_core in src/materials
-target_sources(pdp_core PRIVATE rock.cpp bondlaw_table.cpp)
+target_sources(pdp_core PRIVATE rock.cpp bondlaw_table.cpp fracture_energy.cpp)
