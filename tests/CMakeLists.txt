@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(materials)
+add_subdirectory(analysis)
 add_subdirectory(geometry)
 add_subdirectory(pipeline)
 
@@ -24,6 +25,9 @@ add_test(NAME cli_study_threads_stop_resume
 set_tests_properties(cli_study_threads_stop_resume PROPERTIES TIMEOUT 300)
 add_test(NAME cli_bondlaw_fracture_energy
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bondlaw_gf.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_metrics_real_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_metrics_real.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_metrics_real_run PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
 # OpenMP threads wait passively unless the user set a policy (src/app/main.cpp): libgomp prints
 # the spin count it runs with, 0 for passive, once per exec.
 add_test(NAME cli_openmp_passive_wait COMMAND bash -c

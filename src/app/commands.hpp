@@ -65,4 +65,7 @@ struct BondlawArgs {
 };
 int bondlaw_command(const BondlawArgs& args);
 
+// Crack metrics of a run folder into its metrics.json (docs/crack-metrics.md).
+int metrics_command(const std::filesystem::path& rundir);
+
 }  // namespace pdp::app

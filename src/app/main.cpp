@@ -80,6 +80,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->excludes(law_gf);
 
+  std::filesystem::path metrics_dir;
+  auto* metrics_cmd = app.add_subcommand("metrics", "Crack metrics of a run folder (initiation, cracks, coalescence, bands) into its metrics.json");
+  metrics_cmd->add_option("rundir", metrics_dir, "Run folder")->required()->check(CLI::ExistingDirectory);
+
   StudyArgs study;
   auto* study_cmd = app.add_subcommand("study", "Convergence study (paper Figs. 9-10): the case at several horizons (m fixed) and several m (horizon fixed)");
   study_cmd->add_option("case", study.case_file, "Case file (TOML)")->required();
@@ -129,6 +133,7 @@ int main(int argc, char** argv) {
     if (*geo_cmd) return geometry_command(geo);
     if (*law_cmd) return bondlaw_command(law);
     if (*study_cmd) return study_command(study);
+    if (*metrics_cmd) return metrics_command(metrics_dir);
     if (*diff_cmd) {
       const double d = pdp::pipeline::image_difference(diff_a, diff_b);
       std::cout << "difference " << d << " (max " << diff_max << ")\n";

@@ -1,0 +1,3 @@
+# Crack metrics from damage fields (docs/crack-metrics.md): plain arrays, no file formats.
+add_library(pdp_analysis STATIC crack_metrics.cpp)
+target_link_libraries(pdp_analysis PUBLIC pdp_base Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,103 @@
+// Crack metrics of a run from its damage field, by rule, never by eye (docs/crack-metrics.md):
+// where and when the first bonds broke, each crack as a polyline with its origin and type, which
+// flaws a crack joined and when, and the angles of shear bands. Plain arrays in, plain structs
+// out: the run-folder reading lives in pipeline/run_metrics.*.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pdp::analysis {
+
+using Vec2 = Eigen::Vector2d;
+
+// One flaw: its outline (m) and its two tips.
+struct Flaw {
+  std::vector<Vec2> outline;  // polyline; closed (front == back) for a flaw with width
+  Vec2 tips[2];
+};
+// The tips of an outline: its ends when open, else the two vertices farthest apart along its
+// principal axis (a slot's ends).
+Flaw make_flaw(std::vector<Vec2> outline);
+
+struct FrameDamage {
+  int step = 0;
+  double stress_MPa = 0;       // axial stress of the frame (compression negative)
+  std::vector<double> damage;  // point damage (Eq. 8), one per point
+};
+
+struct Input {
+  std::vector<Vec2> x;        // reference positions (m)
+  std::vector<int> region;    // 1 specimen, others boundary layers (docs/run-folder.md)
+  double dx = 0, horizon = 0;  // m
+  std::vector<Flaw> flaws;
+  std::vector<FrameDamage> frames;  // increasing step; the first is the reference (step 0)
+  double peak_stress_MPa = 0;       // the peak of |axial stress| over the run, MPa
+  // The first step at which any bond broke, anywhere (response.csv's broken_bonds), if known.
+  std::optional<int> first_break_step;
+};
+
+// The rules' constants, in one place (docs/crack-metrics.md).
+struct Rules {
+  double threshold = 0.35;     // damage gained over the reference that makes a point cracked
+  double tip_radius = 2.0;     // horizons: a point this close to a flaw tip is at the tip
+  double flaw_radius = 2.0;    // horizons: this close to a flaw's outline is on the flaw
+  double flaw_core = 1.5;      // dx: points this close to a flaw's outline are the flaw itself
+  double layer_margin = 1.0;   // horizons of rows next to the loaded layers left out
+  double min_length = 1.0;     // horizons: shorter damaged regions are not cracks
+  double coplanar_deg = 20.0;  // initial direction this close to the flaw's own direction
+  double axial_deg = 30.0;     // overall direction this close to the load axis (y): wing
+  double band_separation_deg = 25.0;
+};
+
+enum class Site { Tip, Flaw, Body };
+enum class CrackType { None, Wing, AntiWing, CoplanarSecondary, ObliqueSecondary, ShearBand };
+const char* to_string(Site s);
+const char* to_string(CrackType t);  // "wing", ...; "none" for None
+
+struct Initiation {
+  int step = 0;
+  double stress_MPa = 0, fraction_of_peak = 0;
+  Vec2 at{0, 0};
+  Site site = Site::Body;
+  std::optional<int> flaw;
+};
+
+struct Crack {
+  std::vector<Vec2> polyline;  // from its origin outward (m)
+  Site origin = Site::Body;
+  std::optional<int> flaw, tip;  // origin flaw and, for a tip origin, which tip (0 or 1)
+  double direction_deg = 0;      // initial direction, from +x counter-clockwise
+  double mean_curvature = 0;     // total |turning| over length, 1/m
+  double length = 0;             // m
+  int points = 0;
+  CrackType type = CrackType::None;
+  std::vector<int> flaws_touched;  // every flaw within flaw_radius of it, increasing
+};
+
+struct Coalescence {
+  int flaw_i = 0, flaw_j = 0;  // i < j
+  int step = 0;
+  double stress_MPa = 0;
+  CrackType type = CrackType::None;
+};
+
+struct Metrics {
+  Rules rules;
+  std::optional<Initiation> initiation;
+  std::vector<Crack> cracks;  // of the last frame, longest first
+  std::vector<Coalescence> coalescences;
+  std::vector<double> band_angles_deg;  // no flaws only: main band directions in [0, 180)
+  int frame_interval = 0;               // the resolution in steps of initiation and coalescence
+  std::optional<int> first_break_step;  // Input's, passed through
+};
+
+Metrics compute_metrics(const Input& in, const Rules& rules = {});
+
+// metrics.json's text (docs/crack-metrics.md).
+std::string to_json(const Metrics& m);
+
+}  // namespace pdp::analysis

@@ -1,0 +1,2 @@
+# tests of the crack metrics
+pdp_test(test_crack_metrics SOURCES test_crack_metrics.cpp LIBS pdp_analysis nlohmann_json::nlohmann_json)

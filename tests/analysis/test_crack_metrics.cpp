@@ -1,0 +1,143 @@
+// Crack metrics (docs/crack-metrics.md) on synthetic damage fields whose cracks are known.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "analysis/crack_metrics.hpp"
+
+namespace pdp::analysis {
+namespace {
+
+constexpr double kDx = 1e-3, kW = 0.04, kH = 0.08;
+
+// A lattice of cell centres over kW x kH with 3 layer rows top and bottom, frame 0 intact.
+Input lattice() {
+  Input in;
+  in.dx = kDx;
+  in.horizon = 3 * kDx;
+  const int nx = int(std::lround(kW / kDx)), ny = int(std::lround(kH / kDx));
+  for (int j = -3; j < ny + 3; ++j)
+    for (int i = 0; i < nx; ++i) {
+      in.x.emplace_back(-kW / 2 + (i + 0.5) * kDx, -kH / 2 + (j + 0.5) * kDx);
+      in.region.push_back(j < 0 ? 3 : j >= ny ? 2 : 1);
+    }
+  in.frames.push_back({0, 0.0, std::vector<double>(in.x.size(), 0.0)});
+  in.peak_stress_MPa = 100.0;
+  return in;
+}
+
+double dist(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * (b - a))).norm();
+}
+
+// A frame with damage 0.5 on points within 0.75 dx of the segments (metres).
+FrameDamage frame(const Input& in, int step, double stress,
+                  const std::vector<std::pair<Vec2, Vec2>>& segments) {
+  FrameDamage f{step, stress, std::vector<double>(in.x.size(), 0.0)};
+  for (std::size_t i = 0; i < in.x.size(); ++i)
+    for (const auto& [a, b] : segments)
+      if (dist(in.x[i], a, b) <= 0.75 * kDx) f.damage[i] = 0.5;
+  return f;
+}
+
+Vec2 mm(double x, double y) { return Vec2(x * 1e-3, y * 1e-3); }
+
+TEST(CrackMetrics, StraightCrackFromATip) {
+  Input in = lattice();
+  in.flaws.push_back(make_flaw({mm(-5.2, -5.2), mm(5.2, 5.2)}));  // 45 degrees
+  in.frames.push_back(frame(in, 100, -60.0, {{mm(5.2, 5.2), mm(5.2, 25)}}));
+  const Metrics m = compute_metrics(in);
+  ASSERT_TRUE(m.initiation);
+  EXPECT_EQ(m.initiation->step, 100);
+  EXPECT_EQ(m.initiation->site, Site::Tip);
+  EXPECT_EQ(m.initiation->flaw, 0);
+  EXPECT_NEAR(m.initiation->fraction_of_peak, 0.6, 1e-12);
+  ASSERT_EQ(m.cracks.size(), 1u);
+  const Crack& c = m.cracks[0];
+  EXPECT_EQ(c.origin, Site::Tip);
+  EXPECT_EQ(c.flaw, 0);
+  EXPECT_EQ(c.tip, 1);
+  EXPECT_NEAR(c.direction_deg, 90.0, 3.0);
+  EXPECT_EQ(c.type, CrackType::Wing);
+  EXPECT_NEAR(c.length, 0.0198, 4 * kDx);  // ends lie inside the damage (docs)
+  EXPECT_LT(c.mean_curvature, 20.0);  // straight: well under 1/(5 cm)
+  EXPECT_TRUE(m.coalescences.empty());
+}
+
+TEST(CrackMetrics, CrackDownFromTheUpperTipIsAnAntiWing) {
+  Input in = lattice();
+  in.flaws.push_back(make_flaw({mm(-5.2, -5.2), mm(5.2, 5.2)}));
+  in.frames.push_back(frame(in, 100, -60.0, {{mm(5.2, 5.2), mm(5.2, -20)}}));
+  const Metrics m = compute_metrics(in);
+  ASSERT_EQ(m.cracks.size(), 1u);
+  EXPECT_EQ(m.cracks[0].tip, 1);
+  EXPECT_NEAR(m.cracks[0].direction_deg, -90.0, 3.0);
+  EXPECT_EQ(m.cracks[0].type, CrackType::AntiWing);
+}
+
+TEST(CrackMetrics, TwoFlawsJoined) {
+  Input in = lattice();
+  in.flaws.push_back(make_flaw({mm(-15, 10.2), mm(-5, 10.2)}));
+  in.flaws.push_back(make_flaw({mm(5, 10.2), mm(15, 10.2)}));
+  in.flaws.push_back(make_flaw({mm(-5, -20), mm(5, -20)}));  // a third flaw, not joined
+  in.frames.push_back(frame(in, 100, -40.0, {{mm(-5, 10.2), mm(-1, 10.2)}}));
+  in.frames.push_back(frame(in, 200, -70.0, {{mm(-5, 10.2), mm(5, 10.2)}}));
+  const Metrics m = compute_metrics(in);
+  ASSERT_EQ(m.coalescences.size(), 1u);
+  EXPECT_EQ(m.coalescences[0].flaw_i, 0);
+  EXPECT_EQ(m.coalescences[0].flaw_j, 1);
+  EXPECT_EQ(m.coalescences[0].step, 200);
+  EXPECT_DOUBLE_EQ(m.coalescences[0].stress_MPa, -70.0);
+  EXPECT_EQ(m.coalescences[0].type, CrackType::CoplanarSecondary);
+  EXPECT_EQ(m.frame_interval, 100);
+}
+
+TEST(CrackMetrics, XOfTwoBands) {
+  Input in = lattice();
+  const double r = 0.03, a = 58.0 / 180.0 * std::numbers::pi, b = 121.0 / 180.0 * std::numbers::pi;
+  const Vec2 ua(std::cos(a), std::sin(a)), ub(std::cos(b), std::sin(b));
+  in.frames.push_back(frame(in, 500, -90.0, {{-r * ua, r * ua}, {-r * ub, r * ub}}));
+  const Metrics m = compute_metrics(in);
+  ASSERT_EQ(m.band_angles_deg.size(), 2u);
+  std::vector<double> got = m.band_angles_deg;
+  std::sort(got.begin(), got.end());
+  EXPECT_NEAR(got[0], 58.0, 3.0);
+  EXPECT_NEAR(got[1], 121.0, 3.0);
+  ASSERT_FALSE(m.cracks.empty());
+  EXPECT_EQ(m.cracks[0].origin, Site::Body);
+}
+
+TEST(CrackMetrics, DamageAtTheLayersIsNoInitiation) {
+  Input in = lattice();
+  // Damage in the rows next to the top layer only (within one horizon of it).
+  in.frames.push_back(frame(in, 100, -20.0, {{mm(-10, 39.5), mm(10, 39.5)}}));
+  in.frames.push_back(frame(in, 200, -30.0, {{mm(-10, 39.5), mm(10, 39.5)}, {mm(0, 0), mm(0, 10)}}));
+  const Metrics m = compute_metrics(in);
+  ASSERT_TRUE(m.initiation);
+  EXPECT_EQ(m.initiation->step, 200);
+  EXPECT_EQ(m.initiation->site, Site::Body);
+  EXPECT_NEAR(m.initiation->at.x(), 0.0, kDx);
+}
+
+TEST(CrackMetrics, JsonHasTheDocumentedKeys) {
+  Input in = lattice();
+  in.flaws.push_back(make_flaw({mm(-5.2, -5.2), mm(5.2, 5.2)}));
+  in.frames.push_back(frame(in, 100, -60.0, {{mm(5.2, 5.2), mm(5.2, 25)}}));
+  const auto j = nlohmann::json::parse(to_json(compute_metrics(in)));
+  EXPECT_EQ(j["initiation"]["site"], "tip");
+  EXPECT_EQ(j["initiation"]["flaw"], 0);
+  EXPECT_EQ(j["cracks"][0]["type"], "wing");
+  EXPECT_EQ(j["cracks"][0]["origin"], "tip");
+  EXPECT_TRUE(j["cracks"][0]["polyline"].size() >= 2);
+  EXPECT_TRUE(j["coalescence"].is_array());
+  EXPECT_TRUE(j["bands"]["angles_deg"].is_array());
+  EXPECT_EQ(j["rules"]["damage_threshold"], 0.35);
+}
+
+}  // namespace
+}  // namespace pdp::analysis

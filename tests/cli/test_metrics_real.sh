@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# `pdpipe metrics` on a real run: a straight 45-degree flaw under compression on a coarse grid
+# (tests/data/tiny-flaw.toml, a frame every 200 steps). Its first bonds break at a flaw tip,
+# and its cracks start at the tips.
+set -euo pipefail
+pdpipe=$1 src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+sed -e "s/ANGLE/45/g" -e "s/^every.*/every = 200/" "$src/tests/data/tiny-flaw.toml" > "$work/case.toml"
+"$pdpipe" run "$work/case.toml" -o "$work/run" --no-render --quiet
+"$pdpipe" metrics "$work/run"
+python3 - "$work/run/metrics.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+i = j["initiation"]
+assert i is not None, "no initiation"
+assert i["site"] == "tip" and i["flaw"] == 0, i
+assert 0 < i["fraction_of_peak"] <= 1, i
+assert i["step"] % 200 == 0 and j["frame_interval_steps"] == 200, (i, j["frame_interval_steps"])
+assert j["cracks"], "no cracks"
+assert all(c["origin"] == "tip" for c in j["cracks"]), [c["origin"] for c in j["cracks"]]
+assert any(c["type"] == "wing" for c in j["cracks"]), [c["type"] for c in j["cracks"]]
+assert j["coalescence"] == [], j["coalescence"]
+print("ok:", i)
+PY
