@@ -273,7 +273,8 @@ std::vector<Crack> cracks_of(const Input& in, const Rules& r, const PointGrid& g
 }
 
 // Band directions: each cracked point's local line direction (principal axis of the cracked
-// points within two horizons, kept where it is clearly a line), histogrammed over [0, 180) in
+// points within two horizons, kept where it is clearly a line and 15 to 75 degrees from the
+// load axis), histogrammed over [0, 180) in
 // 1-degree bins smoothed over +-5 degrees; the highest peak, and the highest one at least
 // band_separation_deg from it with at least a quarter of its weight.
 std::vector<double> band_angles(const Input& in, const Rules& r, const std::vector<char>& cracked) {
@@ -287,7 +288,11 @@ std::vector<double> band_angles(const Input& in, const Rules& r, const std::vect
     if (near.size() < 5) continue;
     const Axis a = principal_axis(near);
     if (a.major < 9.0 * a.minor) continue;  // not line-like (a crossing, a blob)
-    hist[std::min(int(line_angle(a.dir)), 179)] += 1.0;
+    const double angle = line_angle(a.dir), from_load = std::abs(angle - 90.0);
+    // A shear band is inclined: axial splitting and edge damage (near the load axis) and
+    // crushing parallel to the platens are not bands.
+    if (from_load < 15.0 || from_load > 75.0) continue;
+    hist[std::min(int(angle), 179)] += 1.0;
   }
   std::vector<double> smooth(180, 0.0);
   for (int b = 0; b < 180; ++b)

@@ -101,7 +101,11 @@ TEST(CrackMetrics, XOfTwoBands) {
   Input in = lattice();
   const double r = 0.03, a = 58.0 / 180.0 * std::numbers::pi, b = 121.0 / 180.0 * std::numbers::pi;
   const Vec2 ua(std::cos(a), std::sin(a)), ub(std::cos(b), std::sin(b));
-  in.frames.push_back(frame(in, 500, -90.0, {{-r * ua, r * ua}, {-r * ub, r * ub}}));
+  // With an axial splitting crack and damaged free edges, which are not bands (intact run of
+  // the paper's 4.1 on a coarse grid: both appear).
+  in.frames.push_back(frame(in, 500, -90.0,
+                            {{-r * ua, r * ua}, {-r * ub, r * ub}, {mm(0, -35), mm(0, 35)},
+                             {mm(-19.5, -35), mm(-19.5, 35)}, {mm(19.5, -35), mm(19.5, 35)}}));
   const Metrics m = compute_metrics(in);
   ASSERT_EQ(m.band_angles_deg.size(), 2u);
   std::vector<double> got = m.band_angles_deg;
