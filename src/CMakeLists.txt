@@ -11,3 +11,4 @@ add_subdirectory(materials)  # pdp_materials: bond laws
 add_subdirectory(solvers)    # pdp_solvers: force loop, boundary, integrators, simulation
 add_subdirectory(model)      # pdp_model: the body of a case (core + geometry)
 add_subdirectory(io)         # pdp_case_io: case files; pdp_io: run folder files
+add_subdirectory(analysis)   # pdp_analysis: crack metrics from damage fields

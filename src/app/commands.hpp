@@ -64,7 +64,12 @@ struct BondlawArgs {
   std::string case_file;
   std::optional<double> from, to;
   int n = 401;
+  bool fracture_energy = false;       // print G_F instead of the table
+  std::optional<double> target_gf;    // print the beta_t giving this G_F (J/m^2) instead
 };
 int bondlaw_command(const BondlawArgs& args);
+
+// Crack metrics of a run folder into its metrics.json (docs/crack-metrics.md).
+int metrics_command(const std::filesystem::path& rundir);
 
 }  // namespace pdp::app

@@ -79,6 +79,16 @@ int main(int argc, char** argv) {
   law_cmd->add_option("--from", law.from, "First stretch (default: a little below the compressive fracture stretch)");
   law_cmd->add_option("--to", law.to, "Last stretch (default: a little above the tensile fracture stretch)");
   law_cmd->add_option("--n", law.n, "Number of rows")->check(CLI::Range(1, 10000000));
+  auto* law_gf = law_cmd->add_flag("--fracture-energy", law.fracture_energy,
+                                   "Print the fracture energy G_F (J/m^2) of the case instead of the table");
+  law_cmd->add_option("--target-gf", law.target_gf,
+                      "Print the beta_t that gives this G_F (J/m^2), other parameters kept")
+      ->check(CLI::PositiveNumber)
+      ->excludes(law_gf);
+
+  std::filesystem::path metrics_dir;
+  auto* metrics_cmd = app.add_subcommand("metrics", "Crack metrics of a run folder (initiation, cracks, coalescence, bands) into its metrics.json");
+  metrics_cmd->add_option("rundir", metrics_dir, "Run folder")->required()->check(CLI::ExistingDirectory);
 
   StudyArgs study;
   auto* study_cmd = app.add_subcommand("study", "Convergence study (paper Figs. 9-10): the case at several horizons (m fixed) and several m (horizon fixed)");
@@ -129,6 +139,7 @@ int main(int argc, char** argv) {
     if (*geo_cmd) return geometry_command(geo);
     if (*law_cmd) return bondlaw_command(law);
     if (*study_cmd) return study_command(study);
+    if (*metrics_cmd) return metrics_command(metrics_dir);
     if (*diff_cmd) {
       const double d = pdp::pipeline::image_difference(diff_a, diff_b);
       std::cout << "difference " << d << " (max " << diff_max << ")\n";

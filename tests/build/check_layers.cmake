@@ -5,16 +5,18 @@
 # folder, fail too: they would dodge the check.
 cmake_minimum_required(VERSION 3.25)
 set(allowed_core      core)
+set(allowed_analysis  analysis)
 set(allowed_materials materials core)
 set(allowed_geometry  geometry core)
 set(allowed_solvers   solvers materials core)
 set(allowed_model     model geometry core)
 set(allowed_io        io solvers materials geometry core)
-set(allowed_pipeline  pipeline io)
-set(allowed_app       app io model solvers materials geometry pipeline core)
+set(allowed_pipeline  pipeline io analysis)
+set(allowed_app       app io model solvers materials geometry pipeline analysis core)
 
 # Where each layer's sources live.
 set(dirs_core      src/core)
+set(dirs_analysis  src/analysis)
 set(dirs_materials src/materials)
 set(dirs_geometry  geometry)
 set(dirs_solvers   src/solvers)
@@ -22,7 +24,7 @@ set(dirs_model     src/model)
 set(dirs_io        src/io)
 set(dirs_pipeline  pipeline)
 set(dirs_app       src/app bench)
-set(layers core materials geometry solvers model io pipeline app)
+set(layers core analysis materials geometry solvers model io pipeline app)
 
 set(failures 0)
 # A new folder of sources under src/ must be given a layer here, or it would go unchecked.
