@@ -16,6 +16,7 @@ struct RunArgs {
   std::filesystem::path out;
   int threads = 0;
   bool quiet = false, force = false, resume = false, render = true;
+  Perturbation perturbation;  // --perturb / --seed (core/case.hpp)
 };
 int run_command(const RunArgs& args);
 
@@ -41,6 +42,38 @@ struct StudyArgs {
   bool force = false, resume = false;  // resume: fail unless there is a study to continue
 };
 int study_command(const StudyArgs& args);
+
+// Run time against error: the case at several load rates of its fixed scheme and at any extra
+// settings ("label:key=value,key=value"), all to the same end displacement, each compared
+// with a reference run (the smallest rate) whose own error is judged by its neighbour at twice
+// its rate. Writes accuracy.csv, reference.txt and Pareto plots; finished runs are reused.
+struct AccuracyArgs {
+  std::string case_file;
+  std::filesystem::path out;
+  std::vector<double> rates = {1e-6, 2e-7, 5e-8, 2.5e-8};  // |m per step|
+  double reference_rate = 0;                               // 0: the smallest of rates
+  std::vector<std::string> settings;
+  double past_peak = 0.2;  // the curve is compared up to this fraction past the peak strain
+  int threads = 0;
+  bool plot = true;
+};
+int accuracy_command(const AccuracyArgs& args);
+
+// Solver stress tests (see stability_command.cpp): explicit time steps as fractions of the
+// stable one (energy balance, refusal above 1), a perturbation ensemble of `seeds` runs, and
+// `steps` steps of every case in `cases` with each solver kind, checked for non-finite values.
+// Exit 1 when any check fails.
+struct StabilityArgs {
+  std::string case_file;  // (a) and (b); empty: only (c)
+  std::filesystem::path out;
+  std::vector<double> fractions = {0.5, 0.75, 0.9, 1.0, 1.05};
+  int steps = 300;
+  int seeds = 0;
+  double perturb = 1e-12;
+  std::vector<std::string> cases;
+  int threads = 0;
+};
+int stability_command(const StabilityArgs& args);
 
 struct BenchArgs {
   long points = 250000;

@@ -42,6 +42,20 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "Replace an existing run folder");
   run_cmd->add_flag("--resume", run.resume, "Continue a stopped run from its checkpoint (CASE is the run folder)");
   run_cmd->add_flag("!--no-render", run.render, "Skip the images at the end");
+  run_cmd->add_option("--perturb", run.perturbation.relative, "Debug: perturb every bond weight by this relative amount (with --seed)")
+      ->check(CLI::Range(0.0, 1e-3));
+  run_cmd->add_option("--seed", run.perturbation.seed, "Debug: seed of --perturb (0: no perturbation)");
+
+  StabilityArgs stab;
+  auto* stab_cmd = app.add_subcommand("stability", "Solver stress tests: explicit steps against the stable one, a perturbation ensemble, no NaN in given cases");
+  stab_cmd->add_option("case", stab.case_file, "Case of the explicit-step sweep and the ensemble");
+  stab_cmd->add_option("-o,--out", stab.out, "Output folder")->required();
+  stab_cmd->add_option("--fractions", stab.fractions, "Explicit time steps as fractions of the stable one")->delimiter(',');
+  stab_cmd->add_option("--steps", stab.steps, "Steps of the explicit sweep and of each no-NaN run")->check(CLI::Range(1, 1000000));
+  stab_cmd->add_option("--seeds", stab.seeds, "Perturbed runs of the case (0: no ensemble)")->check(CLI::Range(0, 1000));
+  stab_cmd->add_option("--perturb", stab.perturb, "Relative perturbation of the ensemble")->check(CLI::Range(0.0, 1e-3));
+  stab_cmd->add_option("--cases", stab.cases, "Cases run with each solver kind and checked for non-finite values");
+  stab_cmd->add_option("--threads", stab.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
 
   BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "Time the force loop and update on a synthetic elastic plate");
@@ -76,6 +90,19 @@ int main(int argc, char** argv) {
   study_cmd->add_flag("--resume", study.resume, "Continue a stopped study (also what a rerun without --force does)")
       ->excludes(study_force);
 
+  AccuracyArgs acc;
+  auto* acc_cmd = app.add_subcommand("accuracy", "Run time against error: the case at several load rates and settings, each against a reference run");
+  acc_cmd->add_option("case", acc.case_file, "Case file (TOML)")->required();
+  acc_cmd->add_option("-o,--out", acc.out, "Accuracy folder (finished runs in it are reused)")->required();
+  acc_cmd->add_option("--rates", acc.rates, "Load rates of the case's scheme, |m per step|")->delimiter(',');
+  acc_cmd->add_option("--reference-rate", acc.reference_rate, "Rate of the reference run (default: the smallest of --rates)")
+      ->check(CLI::PositiveNumber);
+  acc_cmd->add_option("--setting", acc.settings, "Extra setting \"label:key=value,key=value\" (repeatable)");
+  acc_cmd->add_option("--past-peak", acc.past_peak, "Compare curves up to this fraction past the reference's peak strain")
+      ->check(CLI::Range(0.0, 10.0));
+  acc_cmd->add_option("--threads", acc.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
+  acc_cmd->add_flag("!--no-plot", acc.plot, "Skip the Pareto plots");
+
   pdp::pipeline::RenderOptions render;
   std::filesystem::path render_dir;
   auto* render_cmd = app.add_subcommand("render", "Render a run folder's images (needs an X server: Xvfb)");
@@ -100,7 +127,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   // One place for the thread count of every computing command (0: OpenMP's default).
-  const int threads = *run_cmd ? run.threads : *bench_cmd ? bench.threads : *study_cmd ? study.threads : 0;
+  const int threads = *run_cmd ? run.threads : *bench_cmd ? bench.threads : *study_cmd ? study.threads : *acc_cmd ? acc.threads : *stab_cmd ? stab.threads : 0;
   if (threads > 0) omp_set_num_threads(threads);
   try {
     if (*run_cmd) return run_command(run);
@@ -108,6 +135,8 @@ int main(int argc, char** argv) {
     if (*geo_cmd) return geometry_command(geo);
     if (*law_cmd) return bondlaw_command(law);
     if (*study_cmd) return study_command(study);
+    if (*acc_cmd) return accuracy_command(acc);
+    if (*stab_cmd) return stability_command(stab);
     if (*diff_cmd) {
       const double d = pdp::pipeline::image_difference(diff_a, diff_b);
       std::cout << "difference " << d << " (max " << diff_max << ")\n";

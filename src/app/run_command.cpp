@@ -93,6 +93,7 @@ int run_command(const RunArgs& args) {
       fs::remove_all(dir);
     }
   }
+  kase.perturbation = args.perturbation;
   const RunResult result = execute_run(kase, dir, args);
   return result.stopped ? 130 : 0;
 }
@@ -201,6 +202,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["peak_strain"] = peak.strain;
   j["peak_step"] = peak.step;
   j["broken_bonds"] = rows.empty() ? 0 : rows.back().broken;
+  if (kase.perturbation.seed != 0)  // not in case.toml (core/case.hpp): named here
+    j["perturbation"] = {{"relative", kase.perturbation.relative}, {"seed", kase.perturbation.seed}};
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
 
   if (!args.quiet)

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <utility>
 
 #include "core/micromodulus.hpp"
@@ -189,6 +190,17 @@ void build_mesh(Body& body, const Case& kase, const geometry::Specimen& specimen
   mesh_edge_normals(body, specimen.outline(), dx);
 }
 
+// The bond weights rather than the positions: lattice bonds take their vectors from the shared
+// stencil, not from the points, so weights are what a perturbation of the body can reach on
+// either grid. The generator's raw bits, not a std distribution, so every library draws alike.
+void perturb_bond_weights(Body& body, const Perturbation& p) {
+  std::mt19937_64 random(p.seed);
+  for (double& c : body.coef) {
+    const double u = double(random() >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1)
+    c *= 1.0 + p.relative * u;
+  }
+}
+
 }  // namespace
 
 Body build_body(const Case& kase, const geometry::Specimen& specimen,
@@ -199,6 +211,7 @@ Body build_body(const Case& kase, const geometry::Specimen& specimen,
     build_mesh(body, kase, specimen, flaws);
   else
     build_uniform(body, kase, specimen, flaws);
+  if (kase.perturbation.seed != 0) perturb_bond_weights(body, kase.perturbation);
   if (kase.solver.surface_correction)
     apply_surface_correction(body, surface_factors(body, kase.material.E, kase.material.nu));
   return body;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -81,6 +82,15 @@ struct FlawSpec {
   std::vector<std::array<double, 2>> points;  // polyline vertices
 };
 
+// A debugging aid, set from the command line only (pdpipe run --perturb R --seed N), never
+// read from or written to case files: every bond weight multiplied by 1 + R u, u uniform in
+// [-1, 1) from seed N; seed 0 leaves the body untouched. Shows how far answers are determined
+// by the model rather than by round-off (a perturbation ensemble).
+struct Perturbation {
+  double relative = 0.0;
+  std::uint64_t seed = 0;
+};
+
 struct Case {
   std::string name = "default";
   std::filesystem::path source;  // the file it came from (empty for the built-in default)
@@ -91,6 +101,7 @@ struct Case {
   SolverSpec solver;
   OutputSpec output;
   std::vector<FlawSpec> flaws;
+  Perturbation perturbation;
 
   double horizon() const { return grid.m * grid.dx; }
 };

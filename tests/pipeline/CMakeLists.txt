@@ -32,3 +32,4 @@ target_compile_definitions(pipeline_make_references PRIVATE PDP_SOURCE_DIR="${PR
 add_test(NAME render_real_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_real_renders.sh
   $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 set_tests_properties(render_real_runs PROPERTIES TIMEOUT 300 LABELS render)
+pdp_test(test_pipeline_accuracy_metrics SOURCES test_accuracy_metrics.cpp LIBS pdp_pipeline)

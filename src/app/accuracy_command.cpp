@@ -1,0 +1,238 @@
+// `pdpipe accuracy`: run time against error. The case is run at several settings (the paper's
+// fixed ADR scheme at several load rates, and any settings given as key=value overrides), each
+// loaded to the same end displacement, and every answer is compared with a reference run's.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case_toml.hpp"
+#include "pipeline/accuracy_metrics.hpp"
+#include "pipeline/pareto_chart.hpp"
+#include "pipeline/x_server.hpp"
+
+namespace pdp::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kHeader[] =
+    "label,solver,rate_m_per_step,steps,force_evaluations,wall_s,peak_stress_MPa,peak_strain,"
+    "peak_stress_error,peak_strain_error,curve_l2_error,damage_share,note\n";
+
+struct Setting {
+  std::string label;
+  Case kase;
+};
+
+// The one place where a setting's key=value overrides reach the Case (until case keys have a
+// single table with --set). The result is validated by a round trip through the case parser.
+void apply_override(Case& c, const std::string& key, const std::string& value) {
+  auto number = [&] {
+    std::size_t used = 0;
+    const double v = std::stod(value, &used);
+    if (used != value.size()) throw std::invalid_argument(value);
+    return v;
+  };
+  if (key == "solver.kind") c.solver.kind = value;
+  else if (key == "solver.dt") c.solver.dt = number();
+  else if (key == "solver.steps") c.solver.steps = int(number());
+  else if (key == "solver.tolerance") c.solver.tolerance = number();
+  else if (key == "solver.iterations_per_step") c.solver.iterations_per_step = int(number());
+  else if (key == "loading.rate") c.loading.rate = number();
+  else if (key == "grid.dx") c.grid.dx = number();
+  else if (key == "grid.m") c.grid.m = int(number());
+  else throw std::runtime_error("--setting: unknown or unsupported key " + key);
+}
+
+std::string resolve_geo(Case c) {
+  if (!c.specimen.geo.empty())
+    c.specimen.geo = fs::absolute(c.source.parent_path() / c.specimen.geo).string();
+  return to_toml(c);
+}
+
+// `base` at load rate |rate| m per step, with as many steps as reach base's end displacement.
+Setting rate_setting(const Case& base, double rate) {
+  Setting s{fmt::format("{}-rate{:g}", base.solver.kind, rate), base};
+  const double end = std::fabs(base.loading.rate) * base.solver.steps;
+  s.kase.loading.rate = std::copysign(rate, base.loading.rate);
+  s.kase.solver.steps = int(std::lround(end / rate));
+  return s;
+}
+
+// "label:key=value,key=value". A new load rate without solver.steps keeps the end displacement.
+Setting parse_setting(const Case& base, const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || colon == 0)
+    throw std::runtime_error("--setting \"" + text + "\": expected label:key=value,key=value");
+  Case c = base;
+  bool steps_given = false, rate_given = false;
+  std::istringstream items(text.substr(colon + 1));
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("--setting \"" + text + "\": " + item + " is not key=value");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    try {
+      apply_override(c, key, value);
+    } catch (const std::invalid_argument&) {
+      throw std::runtime_error("--setting \"" + text + "\": " + key + " needs a number, not " + value);
+    }
+    steps_given |= key == "solver.steps";
+    rate_given |= key == "loading.rate";
+  }
+  if (rate_given && !steps_given)
+    c.solver.steps = int(std::lround(std::fabs(base.loading.rate) * base.solver.steps / std::fabs(c.loading.rate)));
+  return {text.substr(0, colon), c};
+}
+
+struct Answers {
+  pipeline::Curve curve;
+  std::vector<double> damage;
+  double peak_stress = 0, peak_strain = 0, wall_s = 0;
+  long force_evaluations = 0;
+};
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Runs a setting into out/label, unless that folder already holds a finished run of exactly
+// this case (an interrupted or extended accuracy study goes on from what it has).
+Answers run_setting(const Setting& s, const fs::path& out) {
+  const fs::path dir = out / s.label;
+  const std::string toml = resolve_geo(s.kase);
+  bool done = false;
+  if (fs::exists(dir / "summary.json") && read_text(dir / "case.toml") == toml)
+    done = nlohmann::json::parse(read_text(dir / "summary.json"))["status"] == "finished";
+  if (done) {
+    std::cerr << fmt::format("accuracy: {} done before, reused\n", s.label);
+  } else {
+    fs::remove_all(dir);
+    std::cerr << fmt::format("accuracy: {} ({}, {} steps) ...\n", s.label, s.kase.solver.kind, s.kase.solver.steps);
+    RunArgs run;
+    run.render = false;
+    run.quiet = true;
+    if (execute_run(s.kase, dir, run).stopped) throw std::runtime_error("stopped in " + dir.string());
+  }
+  const auto summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+  Answers a;
+  a.curve = pipeline::read_curve(dir);
+  a.damage = pipeline::final_damage(dir);
+  a.peak_stress = summary["peak_stress_MPa"];
+  a.peak_strain = summary["peak_strain"];
+  a.wall_s = summary["wall_s"];
+  a.force_evaluations = summary["force_evaluations"];
+  return a;
+}
+
+struct Errors {
+  double peak_stress = 0, peak_strain = 0;
+  std::optional<double> curve, damage;
+  std::string note;
+};
+
+Errors compare(const Answers& a, const Answers& ref, double strain_end) {
+  Errors e{pipeline::relative_error(a.peak_stress, ref.peak_stress),
+           pipeline::relative_error(a.peak_strain, ref.peak_strain),
+           pipeline::curve_l2_error(a.curve, ref.curve, strain_end),
+           pipeline::damage_share(a.damage, ref.damage), ""};
+  if (!e.curve) e.note += fmt::format("curve ends before strain {:.4g}; ", strain_end);
+  if (!e.damage) e.note += "other points than the reference's: damage not compared; ";
+  return e;
+}
+
+std::string cell(const std::optional<double>& v) { return v ? fmt::format("{:.4g}", *v) : ""; }
+
+}  // namespace
+
+int accuracy_command(const AccuracyArgs& args) {
+  const Case base = load_case(args.case_file);
+  if (args.rates.empty() && args.settings.empty()) throw std::runtime_error("accuracy: no settings (--rates, --setting)");
+  double ref_rate = args.reference_rate;
+  if (ref_rate == 0) {
+    if (args.rates.empty()) throw std::runtime_error("accuracy: --reference-rate is needed without --rates");
+    ref_rate = *std::min_element(args.rates.begin(), args.rates.end());
+  }
+  // The reference and its neighbour at twice its rate. Load-rate errors of the fixed scheme fall
+  // about in proportion to the rate (first order): the change from the neighbour to the
+  // reference then estimates the reference's own error.
+  std::vector<Setting> settings = {rate_setting(base, ref_rate), rate_setting(base, 2 * ref_rate)};
+  settings[0].label += "-reference";
+  for (double r : args.rates)
+    if (r != ref_rate && r != 2 * ref_rate) settings.push_back(rate_setting(base, r));
+  for (const auto& text : args.settings) settings.push_back(parse_setting(base, text));
+  for (auto& s : settings) {
+    s.kase.name = base.name + "-" + s.label;
+    s.kase.output.every = 0;  // final frame only: the damage map is compared at the end strain
+    s.kase.output.fields = {"damage"};
+    try {
+      s.kase = parse_case(to_toml(s.kase), base.source);  // validates the overridden case
+    } catch (const std::exception& e) {
+      throw std::runtime_error("setting " + s.label + ": " + e.what());
+    }
+  }
+
+  fs::create_directories(args.out);
+  std::vector<Answers> answers;
+  for (const auto& s : settings) answers.push_back(run_setting(s, args.out));
+
+  const Answers& ref = answers[0];
+  const double strain_end = ref.peak_strain * (1 + args.past_peak);
+  std::string csv = kHeader;
+  std::vector<pipeline::ParetoPoint> curve_points, peak_points;
+  std::vector<Errors> errors;
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const Case& c = settings[i].kase;
+    const Errors e = compare(answers[i], ref, strain_end);
+    errors.push_back(e);
+    csv += fmt::format("{},{},{:g},{},{},{:.2f},{:.4f},{:.6g},{:.4g},{:.4g},{},{},{}\n",
+                       settings[i].label, c.solver.kind, std::fabs(c.loading.rate), c.solver.steps,
+                       answers[i].force_evaluations, answers[i].wall_s, answers[i].peak_stress,
+                       answers[i].peak_strain, e.peak_stress, e.peak_strain, cell(e.curve),
+                       cell(e.damage), e.note);
+    curve_points.push_back({settings[i].label, answers[i].wall_s, e.curve.value_or(0)});
+    peak_points.push_back({settings[i].label, answers[i].wall_s, e.peak_stress});
+  }
+  write_file_atomic(args.out / "accuracy.csv", csv);
+
+  const Errors& u = errors[1];
+  const std::string judged = fmt::format(
+      "reference: {} ({} steps of {:g} m). Its convergence is judged by its neighbour {} at twice "
+      "the rate: from the neighbour to the reference the peak stress changes by {:.3g}, the peak "
+      "strain by {:.3g}, the curve (relative L2 up to strain {:.4g}, {:.0f} % past the peak) by {}, "
+      "and a share {} of the points changes damage by more than 0.5. With errors about "
+      "proportional to the rate these changes estimate the reference's own error: smaller errors "
+      "in accuracy.csv are not resolved.\n",
+      settings[0].label, settings[0].kase.solver.steps, std::fabs(settings[0].kase.loading.rate),
+      settings[1].label, u.peak_stress, u.peak_strain, strain_end, 100 * args.past_peak,
+      cell(u.curve), cell(u.damage));
+  write_file_atomic(args.out / "reference.txt", judged);
+  std::cout << csv << "\n" << judged;
+
+  if (args.plot) {
+    pipeline::PrivateXServer x;
+    auto plot = [&](const std::vector<pipeline::ParetoPoint>& points, const std::string& what,
+                    const std::string& axis, const char* file) {
+      if (std::none_of(points.begin(), points.end(), [](const auto& p) { return p.error > 0; }))
+        std::cerr << fmt::format("accuracy: every {} error is 0, no {}\n", what, file);
+      else
+        pipeline::write_pareto_chart(points, base.name + ": run time against " + what + " error",
+                                     axis, 1000, args.out / file);
+    };
+    plot(curve_points, "curve", "stress-strain curve error (relative L2)", "pareto_curve.png");
+    plot(peak_points, "peak stress", "peak stress error (relative)", "pareto_peak.png");
+  }
+  return 0;
+}
+
+}  // namespace pdp::app

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# End-to-end checks of `pdpipe accuracy` on a small intact compression: accuracy.csv has one row
+# per setting (reference, its neighbour at twice the rate, the other rates, the --setting ones)
+# with the reference's errors 0; a --setting on another grid is compared without its damage map;
+# the Pareto plots are written; a rerun reuses the finished runs; a bad key is refused.
+# Usage: test_accuracy.sh PDPIPE SOURCE_DIR
+set -euo pipefail
+pdpipe=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# 20 x 40 mm, loaded to 1.5e-4 m (past the peak): 1500 steps at 1e-7 m per step.
+sed -e 's/^width = 0.08 .*/width = 0.02/' -e 's/^height = 0.16 .*/height = 0.04/' \
+    -e 's/^steps = .*/steps = 3000/' -e 's/^name = .*/name = "acc-small"/' \
+    "$src/cases/paper/4.1-intact-compression-coarse.toml" > "$work/small.toml"
+args=(--rates 4e-7,1e-7 --setting "iter2:solver.iterations_per_step=2,loading.rate=-4e-7"
+      --setting "coarse:grid.dx=2e-3,grid.m=2" --threads 1)
+"$pdpipe" accuracy "$work/small.toml" -o "$work/acc" "${args[@]}" > "$work/out.txt" 2> "$work/err.txt" \
+  || fail "accuracy failed: $(cat "$work/err.txt")"
+csv=$work/acc/accuracy.csv
+[ "$(wc -l < "$csv")" -eq 5 ] || fail "expected a header and 4 rows: $(cat "$csv")"
+cut -d, -f1 "$csv" | tr '\n' ' ' | grep -qx 'label adr-rate1e-07-reference adr-rate2e-07 adr-rate4e-07 iter2 coarse ' \
+  || fail "rows: $(cut -d, -f1 "$csv" | tr '\n' ' ')"
+# The reference against itself: every error 0.
+grep -q '^adr-rate1e-07-reference,adr,1e-07,1500,[0-9]*,[0-9.]*,[0-9.]*,[0-9.e-]*,0,0,0,0,$' "$csv" \
+  || fail "reference row: $(grep reference "$csv")"
+grep -q '^adr-rate2e-07,adr,2e-07,750,' "$csv" || fail "the neighbour loads to the same end: $(sed -n 3p "$csv")"
+grep -q '^iter2,adr,4e-07,375,750,' "$csv" || fail "iter2: 375 steps of 2 force evaluations: $(grep iter2 "$csv")"
+grep -q '^coarse,.*,,other points than the reference' "$csv" || fail "coarse grid: $(grep coarse "$csv")"
+# Coarser rates are farther from the reference (curve error, column 11).
+e2=$(awk -F, '$1=="adr-rate2e-07"{print $11}' "$csv"); e4=$(awk -F, '$1=="adr-rate4e-07"{print $11}' "$csv")
+awk -v a="$e2" -v b="$e4" 'BEGIN{exit !(a > 0 && b > a)}' || fail "curve errors 2e-7: $e2, 4e-7: $e4"
+grep -q 'judged by its neighbour adr-rate2e-07' "$work/acc/reference.txt" || fail "$(cat "$work/acc/reference.txt")"
+for png in pareto_curve pareto_peak; do
+  [ -s "$work/acc/$png.png" ] || fail "no $png.png"
+done
+# A rerun reuses every finished run and gives the same table (wall times from the runs).
+cp "$csv" "$work/first.csv"
+"$pdpipe" accuracy "$work/small.toml" -o "$work/acc" "${args[@]}" --no-plot > /dev/null 2> "$work/err2.txt"
+[ "$(grep -c 'done before, reused' "$work/err2.txt")" -eq 5 ] || fail "rerun: $(cat "$work/err2.txt")"
+cmp -s "$csv" "$work/first.csv" || fail "rerun table differs: $(diff "$csv" "$work/first.csv")"
+# A key that no setting may change is refused, naming it.
+if "$pdpipe" accuracy "$work/small.toml" -o "$work/bad" --setting "x:material.E=1" 2> "$work/err3.txt"; then
+  fail "material.E accepted"
+fi
+grep -q 'unknown or unsupported key material.E' "$work/err3.txt" || fail "$(cat "$work/err3.txt")"
+echo "ok"
