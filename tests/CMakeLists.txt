@@ -25,6 +25,9 @@ set_tests_properties(cli_study_threads_stop_resume PROPERTIES TIMEOUT 300)
 add_test(NAME cli_accuracy_table_reuse
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accuracy.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_accuracy_table_reuse PROPERTIES TIMEOUT 300)
+add_test(NAME cli_stability_dt_ensemble_finite
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_stability.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_stability_dt_ensemble_finite PROPERTIES TIMEOUT 300)
 # OpenMP threads wait passively unless the user set a policy (src/app/main.cpp): libgomp prints
 # the spin count it runs with, 0 for passive, once per exec.
 add_test(NAME cli_openmp_passive_wait COMMAND bash -c

@@ -146,8 +146,8 @@ Errors compare(const Answers& a, const Answers& ref, double strain_end) {
            pipeline::relative_error(a.peak_strain, ref.peak_strain),
            pipeline::curve_l2_error(a.curve, ref.curve, strain_end),
            pipeline::damage_share(a.damage, ref.damage), ""};
-  if (!e.curve) e.note += fmt::format("curve ends before strain {:.4g}; ", strain_end);
-  if (!e.damage) e.note += "other points than the reference's: damage not compared; ";
+  if (!e.curve) e.note = fmt::format("curve ends before strain {:.4g}", strain_end);
+  if (!e.damage) e.note += std::string(e.note.empty() ? "" : "; ") + "other points than the reference's: damage not compared";
   return e;
 }
 

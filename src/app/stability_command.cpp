@@ -23,9 +23,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The tolerance of the energy balance: velocity Verlet keeps energy to O(dt^2), a few tenths of
-// a percent at the stable step on these grids (the solver test asks 5e-3 at 0.2 of it).
-constexpr double kEnergyTolerance = 1e-2;
+// The tolerance of the energy balance, checked every 10 steps: velocity Verlet's energy error
+// grows as dt^2 and is largest at the stable step, where the highest mode has no margin; on a
+// 1 mm grid it measured 0.7 % at half the stable step and 3.2 % at the stable step (the
+// solver test asks 5e-3 at 0.2 of it).
+constexpr double kEnergyTolerance = 5e-2;
 
 struct Energies {
   double work = 0, kinetic = 0, strain = 0;

@@ -20,7 +20,7 @@ args=(--rates 4e-7,1e-7 --setting "iter2:solver.iterations_per_step=2,loading.ra
 "$pdpipe" accuracy "$work/small.toml" -o "$work/acc" "${args[@]}" > "$work/out.txt" 2> "$work/err.txt" \
   || fail "accuracy failed: $(cat "$work/err.txt")"
 csv=$work/acc/accuracy.csv
-[ "$(wc -l < "$csv")" -eq 5 ] || fail "expected a header and 4 rows: $(cat "$csv")"
+[ "$(wc -l < "$csv")" -eq 6 ] || fail "expected a header and 5 rows: $(cat "$csv")"
 cut -d, -f1 "$csv" | tr '\n' ' ' | grep -qx 'label adr-rate1e-07-reference adr-rate2e-07 adr-rate4e-07 iter2 coarse ' \
   || fail "rows: $(cut -d, -f1 "$csv" | tr '\n' ' ')"
 # The reference against itself: every error 0.
