@@ -1,8 +1,14 @@
 #include "pipeline/accuracy_metrics.hpp"
 
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
+
+#include "pipeline/run_folder.hpp"
 
 namespace pdp::pipeline {
 
@@ -48,17 +54,6 @@ double relative_error(double value, double ref) {
   return ref != 0 ? std::fabs(value - ref) / std::fabs(ref) : std::fabs(value - ref);
 }
 
-}  // namespace pdp::pipeline
-
-#include <vtkDataArray.h>
-#include <vtkPointData.h>
-
-#include <stdexcept>
-
-#include "pipeline/run_folder.hpp"
-
-namespace pdp::pipeline {
-
 Curve read_curve(const std::filesystem::path& rundir) {
   const Table t = read_response(rundir);
   Curve c{t.column("axial_strain"), t.column("axial_stress_MPa")};
@@ -69,8 +64,7 @@ Curve read_curve(const std::filesystem::path& rundir) {
 }
 
 std::vector<double> final_damage(const std::filesystem::path& rundir) {
-  const auto series = read_series(rundir);
-  if (series.empty()) throw std::runtime_error((rundir / "series.pvd").string() + ": no frames");
+  const auto series = read_series(rundir);  // throws when it lists no frames
   const auto frame = read_frame(series.back().file);
   vtkDataArray* d = frame->GetPointData()->GetArray("damage");
   if (!d) throw std::runtime_error(series.back().file.string() + ": no damage field");

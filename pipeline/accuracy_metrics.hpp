@@ -2,6 +2,7 @@
 // curves and fields, so they can be checked against hand-computed values.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -26,12 +27,6 @@ std::optional<double> damage_share(const std::vector<double>& damage,
 
 // |value - ref| / |ref| (the absolute difference when ref is 0).
 double relative_error(double value, double ref);
-
-}  // namespace pdp::pipeline
-
-#include <filesystem>
-
-namespace pdp::pipeline {
 
 // A run folder's stress-strain curve (response.csv, the load state of step 0 first).
 Curve read_curve(const std::filesystem::path& rundir);

@@ -1,20 +1,33 @@
 include(GoogleTest)
-# pdp_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its tests registered with ctest.
+# pdp_test(NAME SOURCES... LIBS ... [LABEL L]): one GoogleTest executable, its tests registered
+# with ctest under label L (default "unit"). The target unit_tests builds every "unit" test: the
+# suite CI runs again under the sanitizers (scripts/test.sh).
+add_custom_target(unit_tests)
 function(pdp_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
+  if(T_LABEL STREQUAL unit)
+    add_dependencies(unit_tests ${name})
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PDP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # One thread per test: ctest runs tests side by side, and oversubscribed OpenMP spins.
   # Tests of thread counts set their own.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS ${T_LABEL})
 endfunction()
 
 add_subdirectory(core)
 add_subdirectory(materials)
 add_subdirectory(geometry)
 add_subdirectory(pipeline)
+add_subdirectory(io)
+add_subdirectory(fuzz)
+add_subdirectory(build)
 
 add_test(NAME cli_run_folder_refusals_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
@@ -32,6 +45,11 @@ set_tests_properties(cli_stability_dt_ensemble_finite PROPERTIES TIMEOUT 300)
 # the spin count it runs with, 0 for passive, once per exec.
 add_test(NAME cli_openmp_passive_wait COMMAND bash -c
   "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose $<TARGET_FILE:pdpipe> bench --points 100 --steps 1 2>&1 | grep -q \"GOMP_SPINCOUNT = '0'\" && ! OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose $<TARGET_FILE:pdpipe> bench --points 100 --steps 1 2>&1 | grep -q \"GOMP_SPINCOUNT = '0'\"")
+add_test(NAME cli_case_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_case_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_case_input PROPERTIES TIMEOUT 300)
+add_test(NAME case_key_reference
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_key_reference.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 
 # ParaView views (paraview/README.md): each state, and views.py, must open a fresh small run
 # with Debian's pvbatch and render a non-blank picture. Fails (does not skip) when ParaView
@@ -48,3 +66,9 @@ add_test(NAME paraview_states COMMAND bash ${PROJECT_SOURCE_DIR}/paraview/tests/
 # connection (paraview/README.md).
 set_tests_properties(paraview_states PROPERTIES FIXTURES_REQUIRED paraview_run TIMEOUT 300
   RUN_SERIAL TRUE ENVIRONMENT "PDP_PARAVIEW_PY=${PROJECT_BINARY_DIR}/paraview-py")
+
+# What the run folder keeps through --force, a full disk, kill -9, corruption, divergence and
+# too large grids; meshio reads its frames (docs/run-folder.md). Mounts a small tmpfs as root.
+add_test(NAME cli_run_folder_keeps
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_run_folder.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run_folder_keeps PROPERTIES TIMEOUT 300)

@@ -13,7 +13,9 @@
 
 #include "app/commands.hpp"
 #include "io/atomic_file.hpp"
+#include "core/kind_names.hpp"
 #include "io/case_toml.hpp"
+#include "io/run_format.hpp"
 #include "pipeline/accuracy_metrics.hpp"
 #include "pipeline/pareto_chart.hpp"
 #include "pipeline/x_server.hpp"
@@ -28,30 +30,13 @@ constexpr char kHeader[] =
     "label,solver,rate_m_per_step,steps,force_evaluations,wall_s,peak_stress_MPa,peak_strain,"
     "peak_stress_error,peak_strain_error,curve_l2_error,damage_share,note\n";
 
+// A setting is the base case with `pdpipe run --set` overrides ("key=value"): the one code path
+// that changes a case's keys, validated like the file's own values (io/case_toml.hpp).
 struct Setting {
   std::string label;
+  std::vector<std::string> sets;
   Case kase;
 };
-
-// The one place where a setting's key=value overrides reach the Case (until case keys have a
-// single table with --set). The result is validated by a round trip through the case parser.
-void apply_override(Case& c, const std::string& key, const std::string& value) {
-  auto number = [&] {
-    std::size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (used != value.size()) throw std::invalid_argument(value);
-    return v;
-  };
-  if (key == "solver.kind") c.solver.kind = value;
-  else if (key == "solver.dt") c.solver.dt = number();
-  else if (key == "solver.steps") c.solver.steps = int(number());
-  else if (key == "solver.tolerance") c.solver.tolerance = number();
-  else if (key == "solver.iterations_per_step") c.solver.iterations_per_step = int(number());
-  else if (key == "loading.rate") c.loading.rate = number();
-  else if (key == "grid.dx") c.grid.dx = number();
-  else if (key == "grid.m") c.grid.m = int(number());
-  else throw std::runtime_error("--setting: unknown or unsupported key " + key);
-}
 
 std::string resolve_geo(Case c) {
   if (!c.specimen.geo.empty())
@@ -59,12 +44,34 @@ std::string resolve_geo(Case c) {
   return to_toml(c);
 }
 
+// A number as a --set value: the shortest text that reads back as the same double.
+std::string value_text(double v) { return fmt::format("{}", v); }
+
+// `base` with the setting's overrides, a name of its own and the final frame only (the damage
+// map is compared at the end strain).
+Case resolve(const Case& base, const std::string& label, std::vector<std::string> sets) {
+  sets.push_back("name=" + base.name + "-" + label);
+  sets.push_back("output.every=0");
+  sets.push_back("output.fields=[\"damage\"]");
+  try {
+    return parse_case(to_toml(base), base.source, sets);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("setting " + label + ": " + e.what());
+  }
+}
+
+// Steps of `rate` (|m per step|) that reach base's end displacement.
+int steps_to_end(const Case& base, double rate) {
+  return int(std::lround(std::fabs(base.loading.rate) * base.solver.steps / std::fabs(rate)));
+}
+
 // `base` at load rate |rate| m per step, with as many steps as reach base's end displacement.
 Setting rate_setting(const Case& base, double rate) {
-  Setting s{fmt::format("{}-rate{:g}", base.solver.kind, rate), base};
-  const double end = std::fabs(base.loading.rate) * base.solver.steps;
-  s.kase.loading.rate = std::copysign(rate, base.loading.rate);
-  s.kase.solver.steps = int(std::lround(end / rate));
+  Setting s{fmt::format("{}-rate{:g}", name_of(base.solver.kind), rate),
+            {"loading.rate=" + value_text(std::copysign(rate, base.loading.rate)),
+             "solver.steps=" + std::to_string(steps_to_end(base, rate))},
+            {}};
+  s.kase = resolve(base, s.label, s.sets);
   return s;
 }
 
@@ -73,25 +80,24 @@ Setting parse_setting(const Case& base, const std::string& text) {
   const auto colon = text.find(':');
   if (colon == std::string::npos || colon == 0)
     throw std::runtime_error("--setting \"" + text + "\": expected label:key=value,key=value");
-  Case c = base;
+  Setting s{text.substr(0, colon), {}, {}};
   bool steps_given = false, rate_given = false;
   std::istringstream items(text.substr(colon + 1));
   std::string item;
   while (std::getline(items, item, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw std::runtime_error("--setting \"" + text + "\": " + item + " is not key=value");
-    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
-    try {
-      apply_override(c, key, value);
-    } catch (const std::invalid_argument&) {
-      throw std::runtime_error("--setting \"" + text + "\": " + key + " needs a number, not " + value);
-    }
+    const std::string key = item.substr(0, eq);
     steps_given |= key == "solver.steps";
     rate_given |= key == "loading.rate";
+    s.sets.push_back(item);
   }
-  if (rate_given && !steps_given)
-    c.solver.steps = int(std::lround(std::fabs(base.loading.rate) * base.solver.steps / std::fabs(c.loading.rate)));
-  return {text.substr(0, colon), c};
+  s.kase = resolve(base, s.label, s.sets);
+  if (rate_given && !steps_given) {
+    s.sets.push_back("solver.steps=" + std::to_string(steps_to_end(base, s.kase.loading.rate)));
+    s.kase = resolve(base, s.label, s.sets);
+  }
+  return s;
 }
 
 struct Answers {
@@ -112,19 +118,19 @@ Answers run_setting(const Setting& s, const fs::path& out) {
   const fs::path dir = out / s.label;
   const std::string toml = resolve_geo(s.kase);
   bool done = false;
-  if (fs::exists(dir / "summary.json") && read_text(dir / "case.toml") == toml)
-    done = nlohmann::json::parse(read_text(dir / "summary.json"))["status"] == "finished";
+  if (fs::exists(dir / run_format::kSummary) && read_text(dir / run_format::kCase) == toml)
+    done = nlohmann::json::parse(read_text(dir / run_format::kSummary))["status"] == "finished";
   if (done) {
     std::cerr << fmt::format("accuracy: {} done before, reused\n", s.label);
   } else {
     fs::remove_all(dir);
-    std::cerr << fmt::format("accuracy: {} ({}, {} steps) ...\n", s.label, s.kase.solver.kind, s.kase.solver.steps);
+    std::cerr << fmt::format("accuracy: {} ({}, {} steps) ...\n", s.label, name_of(s.kase.solver.kind), s.kase.solver.steps);
     RunArgs run;
     run.render = false;
     run.quiet = true;
     if (execute_run(s.kase, dir, run).stopped) throw std::runtime_error("stopped in " + dir.string());
   }
-  const auto summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+  const auto summary = nlohmann::json::parse(read_text(dir / run_format::kSummary));
   Answers a;
   a.curve = pipeline::read_curve(dir);
   a.damage = pipeline::final_damage(dir);
@@ -168,20 +174,10 @@ int accuracy_command(const AccuracyArgs& args) {
   // reference then estimates the reference's own error.
   std::vector<Setting> settings = {rate_setting(base, ref_rate), rate_setting(base, 2 * ref_rate)};
   settings[0].label += "-reference";
+  settings[0].kase = resolve(base, settings[0].label, settings[0].sets);
   for (double r : args.rates)
     if (r != ref_rate && r != 2 * ref_rate) settings.push_back(rate_setting(base, r));
   for (const auto& text : args.settings) settings.push_back(parse_setting(base, text));
-  for (auto& s : settings) {
-    s.kase.name = base.name + "-" + s.label;
-    s.kase.output.every = 0;  // final frame only: the damage map is compared at the end strain
-    s.kase.output.fields = {"damage"};
-    try {
-      s.kase = parse_case(to_toml(s.kase), base.source);  // validates the overridden case
-    } catch (const std::exception& e) {
-      throw std::runtime_error("setting " + s.label + ": " + e.what());
-    }
-  }
-
   fs::create_directories(args.out);
   std::vector<Answers> answers;
   for (const auto& s : settings) answers.push_back(run_setting(s, args.out));
@@ -196,7 +192,7 @@ int accuracy_command(const AccuracyArgs& args) {
     const Errors e = compare(answers[i], ref, strain_end);
     errors.push_back(e);
     csv += fmt::format("{},{},{:g},{},{},{:.2f},{:.4f},{:.6g},{:.4g},{:.4g},{},{},{}\n",
-                       settings[i].label, c.solver.kind, std::fabs(c.loading.rate), c.solver.steps,
+                       settings[i].label, name_of(c.solver.kind), std::fabs(c.loading.rate), c.solver.steps,
                        answers[i].force_evaluations, answers[i].wall_s, answers[i].peak_stress,
                        answers[i].peak_strain, e.peak_stress, e.peak_strain, cell(e.curve),
                        cell(e.damage), e.note);

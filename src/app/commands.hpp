@@ -14,11 +14,16 @@ namespace pdp::app {
 struct RunArgs {
   std::string case_file;  // empty: the built-in default case
   std::filesystem::path out;
+  std::vector<std::string> sets;  // --set KEY=VALUE overrides
   int threads = 0;
-  bool quiet = false, force = false, resume = false, render = true;
+  bool quiet = false, force = false, resume = false, render = true, use_default = false;
+  std::optional<double> checkpoint_minutes;  // --checkpoint-minutes; unset: the case's
   Perturbation perturbation;  // --perturb / --seed (core/case.hpp)
 };
 int run_command(const RunArgs& args);
+
+// Wall-clock minutes between checkpoints: --checkpoint-minutes when given, else case_minutes.
+double checkpoint_minutes(const RunArgs& args, double case_minutes);
 
 // Runs a loaded case into `dir` (which must be new or hold the checkpoint of args.resume).
 struct RunResult {
@@ -78,7 +83,7 @@ int stability_command(const StabilityArgs& args);
 struct BenchArgs {
   long points = 250000;
   int m = 4, steps = 100, threads = 0;
-  std::string model = "pmb";  // bond law: "pmb" or "rock" (elastic range: full arithmetic)
+  MaterialModel model = MaterialModel::Pmb;  // rock: the elastic range, full arithmetic
 };
 int bench_command(const BenchArgs& args);
 

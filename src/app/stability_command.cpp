@@ -13,6 +13,7 @@
 #include "app/case_body.hpp"
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/kind_names.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
 #include "solvers/run.hpp"
@@ -52,9 +53,9 @@ Energies energies(const Simulation& sim, double density) {
 // strength on its left and right edges (twice that at the dynamic overshoot: still elastic).
 Case elastic_traction(const Case& base) {
   Case c = base;
-  c.solver.kind = "explicit";
-  c.loading.kind = "traction";
-  c.loading.sigma_x = 0.25 * (c.material.model == "rock" ? c.material.ft : c.material.E * c.material.s0);
+  c.solver.kind = SolverKind::Explicit;
+  c.loading.kind = LoadingKind::Traction;
+  c.loading.sigma_x = 0.25 * (c.material.model == MaterialModel::Rock ? c.material.ft : c.material.E * c.material.s0);
   c.loading.sigma_y = 0;
   c.loading.ramp_steps = 0;
   return c;
@@ -146,14 +147,14 @@ bool all_finite(const Fields& f) {
 std::string nan_sweep(const StabilityArgs& args, bool& ok) {
   std::string csv = "case,solver,steps,result\n";
   for (const auto& file : args.cases) {
-    for (const char* kind : {"adr", "explicit"}) {
+    for (const SolverKind kind : {SolverKind::Adr, SolverKind::Explicit}) {
       Case c = load_case(file);
       c.solver.kind = kind;
-      c.solver.dt = c.solver.kind == "adr" ? 1.0 : 0.0;
+      c.solver.dt = kind == SolverKind::Adr ? 1.0 : 0.0;
       std::string result = "ok";
       try {
         CaseBody cb = build_case_body(c);
-        if (c.solver.kind == "explicit")
+        if (kind == SolverKind::Explicit)
           c.solver.dt = 0.8 * ExplicitIntegrator::stable_dt(cb.body, c.material.density);
         Simulation sim(c, std::move(cb.body));
         for (int s = 1; s <= args.steps && result == "ok"; ++s) {
@@ -164,8 +165,8 @@ std::string nan_sweep(const StabilityArgs& args, bool& ok) {
         result = std::string("error: ") + e.what();
       }
       ok &= result == "ok";
-      csv += fmt::format("{},{},{},\"{}\"\n", file, kind, args.steps, result);
-      std::cerr << fmt::format("stability: {} {}: {}\n", file, kind, result);
+      csv += fmt::format("{},{},{},\"{}\"\n", file, name_of(kind), args.steps, result);
+      std::cerr << fmt::format("stability: {} {}: {}\n", file, name_of(kind), result);
     }
   }
   return csv;

@@ -2,7 +2,7 @@
 # End-to-end checks of `pdpipe accuracy` on a small intact compression: accuracy.csv has one row
 # per setting (reference, its neighbour at twice the rate, the other rates, the --setting ones)
 # with the reference's errors 0; a --setting on another grid is compared without its damage map;
-# the Pareto plots are written; a rerun reuses the finished runs; a bad key is refused.
+# the Pareto plots are written; a rerun reuses the finished runs; a bad value or unknown key is refused.
 # Usage: test_accuracy.sh PDPIPE SOURCE_DIR
 set -euo pipefail
 pdpipe=$1
@@ -41,9 +41,14 @@ cp "$csv" "$work/first.csv"
 "$pdpipe" accuracy "$work/small.toml" -o "$work/acc" "${args[@]}" --no-plot > /dev/null 2> "$work/err2.txt"
 [ "$(grep -c 'done before, reused' "$work/err2.txt")" -eq 5 ] || fail "rerun: $(cat "$work/err2.txt")"
 cmp -s "$csv" "$work/first.csv" || fail "rerun table differs: $(diff "$csv" "$work/first.csv")"
-# A key that no setting may change is refused, naming it.
+# Settings go through the case's key table (`pdpipe run --set`): a value out of its range and an
+# unknown key are refused, naming the setting and the key.
 if "$pdpipe" accuracy "$work/small.toml" -o "$work/bad" --setting "x:material.E=1" 2> "$work/err3.txt"; then
-  fail "material.E accepted"
+  fail "material.E = 1 Pa accepted"
 fi
-grep -q 'unknown or unsupported key material.E' "$work/err3.txt" || fail "$(cat "$work/err3.txt")"
+grep -q 'setting x: .*--set material.E=1: material.E: must be in' "$work/err3.txt" || fail "$(cat "$work/err3.txt")"
+if "$pdpipe" accuracy "$work/small.toml" -o "$work/bad" --setting "y:solver.speed=2" 2> "$work/err4.txt"; then
+  fail "unknown key accepted"
+fi
+grep -q 'setting y: .*solver.speed: unknown key' "$work/err4.txt" || fail "$(cat "$work/err4.txt")"
 echo "ok"

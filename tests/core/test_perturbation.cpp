@@ -1,11 +1,11 @@
-// The debug perturbation of the bond weights (core/case.hpp Perturbation): the stated relative
+// The debug perturbation of the bond weights (core/case.hpp Perturbation, applied in model/build_body.cpp): the stated relative
 // amount, reached and not exceeded; seed 0 leaves the body, and so every result, bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {
@@ -17,7 +17,7 @@ Case small_case() {
   c.specimen.height = 0.03;
   c.grid.dx = 1e-3;
   c.grid.m = 3;
-  c.material.model = "rock";
+  c.material.model = MaterialModel::Rock;
   c.solver.steps = 40;
   c.solver.surface_correction = false;  // its factors follow the perturbed weights: exact bound without
   return c;

@@ -2,7 +2,7 @@
 # the render tests run whole under a private Xvfb (with_xvfb.sh: like `xvfb-run -a`, without its
 # race for a display number with other Xvfb users); gtest_discover_tests could not list them.
 add_library(pdp_synthetic_run STATIC synthetic_run.cpp)
-target_link_libraries(pdp_synthetic_run PUBLIC pdp_base PRIVATE VTK::CommonCore
+target_link_libraries(pdp_synthetic_run PUBLIC pdp_base PRIVATE pdp_run_format VTK::CommonCore
   VTK::CommonDataModel VTK::IOXML)
 
 set(PDP_XVFB ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh)
@@ -21,7 +21,7 @@ endfunction()
 pdp_render_test(test_pipeline_render test_render_run.cpp)
 pdp_render_test(test_pipeline_compare test_compare_runs.cpp)
 pdp_test(test_pipeline_image_diff SOURCES test_image_diff.cpp LIBS pdp_pipeline VTK::CommonCore
-  VTK::CommonDataModel)
+  VTK::CommonDataModel LABEL pipeline)
 
 # The tool behind update_references.sh; never run by ctest.
 add_executable(pipeline_make_references make_references.cpp)
