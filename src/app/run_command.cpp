@@ -72,6 +72,8 @@ int run_command(const RunArgs& args) {
     if (args.case_file.empty()) throw std::runtime_error("--resume needs the run folder: pdpipe run --resume DIR");
     if (!args.sets.empty())
       throw std::runtime_error("--set does not combine with --resume: a run continues the case of its case.toml");
+    if (args.perturbation.seed != 0)  // case.toml and the checkpoint do not hold it
+      throw std::runtime_error("--perturb does not combine with --resume: a run continues the case of its case.toml");
     dir = args.case_file;
     kase = load_case(dir / rf::kCase);
   } else {

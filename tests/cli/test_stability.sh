@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of `pdpipe stability` on a small specimen: explicit steps up to the stable
 # one keep the energy balance, a step above it is refused; a perturbation ensemble of 2 seeds
-# reports its spread; a mesh case runs with each solver kind without a non-finite value.
+# reports its spread (and --perturb is refused with --resume); a mesh case runs with each solver kind without a non-finite value.
 # Usage: test_stability.sh PDPIPE SOURCE_DIR
 set -euo pipefail
 pdpipe=$1
@@ -24,4 +24,9 @@ grep -q '^1.05,.*refused (as it must be)$' "$work/st/explicit_dt.csv" || fail "$
 grep -q '^# spread over 3 runs' "$work/st/ensemble.csv" || fail "$(cat "$work/st/ensemble.csv")"
 grep -q '"seed": 2' "$work/st/seed2/summary.json" || fail "seed 2 not recorded in its summary"
 [ "$(grep -c ',"ok"$' "$work/st/finite.csv")" -eq 2 ] || fail "$(cat "$work/st/finite.csv")"
+# The perturbation is not in case.toml: --resume with it is refused rather than mixing bodies.
+if "$pdpipe" run --resume "$work/st/seed2" --perturb 1e-12 --seed 2 2> "$work/err5.txt"; then
+  fail "--resume with --perturb accepted"
+fi
+grep -q -- '--perturb does not combine with --resume' "$work/err5.txt" || fail "$(cat "$work/err5.txt")"
 echo "ok"
