@@ -72,6 +72,8 @@ int run_command(const RunArgs& args) {
     if (args.case_file.empty()) throw std::runtime_error("--resume needs the run folder: pdpipe run --resume DIR");
     if (!args.sets.empty())
       throw std::runtime_error("--set does not combine with --resume: a run continues the case of its case.toml");
+    if (args.perturbation.seed != 0)  // case.toml and the checkpoint do not hold it
+      throw std::runtime_error("--perturb does not combine with --resume: a run continues the case of its case.toml");
     dir = args.case_file;
     kase = load_case(dir / rf::kCase);
   } else {
@@ -81,6 +83,7 @@ int run_command(const RunArgs& args) {
     dir = args.out.empty() ? fs::path("runs") / kase.name : args.out;
     claim_output_folder(dir, args.force);
   }
+  kase.perturbation = args.perturbation;
   const RunResult result = execute_run(kase, dir, args);
   return result.stopped ? 130 : 0;
 }
@@ -249,6 +252,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["peak_strain"] = peak.strain;
   j["peak_step"] = peak.step;
   j["broken_bonds"] = rows.empty() ? 0 : rows.back().broken;
+  if (kase.perturbation.seed != 0)  // not in case.toml (core/case.hpp): named here
+    j["perturbation"] = {{"relative", kase.perturbation.relative}, {"seed", kase.perturbation.seed}};
   write_file_atomic(dir / rf::kSummary, j.dump(2) + "\n");
   if (!diverged.empty())
     throw std::runtime_error(fmt::format("{} (rows up to step {} kept in {})", diverged, sim->step(),

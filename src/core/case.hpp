@@ -112,6 +112,16 @@ struct FlawSpec {
   bool operator==(const FlawSpec&) const = default;
 };
 
+// A debugging aid, set from the command line only (pdpipe run --perturb R --seed N), never
+// read from or written to case files: every bond weight multiplied by 1 + R u, u uniform in
+// [-1, 1) from seed N; seed 0 leaves the body untouched. Shows how far answers are determined
+// by the model rather than by round-off (a perturbation ensemble).
+struct Perturbation {
+  double relative = 0.0;
+  std::uint64_t seed = 0;
+  bool operator==(const Perturbation&) const = default;
+};
+
 struct Case {
   std::string name = "default";
   std::filesystem::path source;  // the file it came from (empty for the built-in default)
@@ -122,6 +132,7 @@ struct Case {
   SolverSpec solver;
   OutputSpec output;
   std::vector<FlawSpec> flaws;
+  Perturbation perturbation;
 
   bool operator==(const Case&) const = default;
   double horizon() const { return grid.m * grid.dx; }

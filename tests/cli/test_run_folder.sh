@@ -113,7 +113,9 @@ wait "$pid"
 cmp -s "$work/full/response.csv" "$work/append/response.csv" || fail "appended response.csv differs"
 
 # 4. kill -9 after the first frame: its checkpoint (written at once) resumes to the same result.
-run "$work/small.toml" -o "$work/killed" --checkpoint-minutes 60 &
+# pdpipe itself in the background, not the run() function: kill -9 of the function's subshell
+# would leave pdpipe running on to the end, which removes its checkpoint.
+"$pdpipe" run "$work/small.toml" -o "$work/killed" --checkpoint-minutes 60 --no-render --quiet &
 pid=$!
 for _ in $(seq 1 1200); do [ -s "$work/killed/checkpoint.bin" ] && break; sleep 0.05; done
 kill -9 "$pid"; wait "$pid" 2> /dev/null || true
