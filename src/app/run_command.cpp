@@ -137,7 +137,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     const auto obs = sim->observe(out.has("damage"), out.has("bond_damage"),
                                   out.has("strain_energy_density"));
     const FrameInfo info{rec.step, rec.time, rec.axial_stress * 1e-6, rec.axial_strain, kase.name,
-                         kase.solver.kind == "explicit" ? "s" : "step"};
+                         kase.solver.kind == "explicit" ? "s"
+                         : kase.solver.kind == "adr"    ? "step"
+                         : kase.loading.kind == "displacement" ? "m"
+                                                        : "load factor"};
     write_frame(dir / frame_name(rec.step), sim->body(), sim->fields(), obs,
                 FrameContent{out.has("displacement"), false}, info);
     series.add(rec.time, frame_name(rec.step));
@@ -155,12 +158,19 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   auto last_checkpoint = clock::now();
   bool stopped = false;
   long force_evaluations = 0;
-  while (sim->step() < last) {
+  sim->set_stop([] { return g_stop_requested.load(); });
+  while (!sim->finished()) {
     const StepRecord rec = sim->advance();
+    if (rec.partial) {  // stopped inside a quasi-static increment: its state is checkpointed
+      write_file_atomic(dir / "response.csv", response_csv(rows));
+      write_checkpoint(dir, *sim);
+      stopped = true;
+      break;
+    }
     force_evaluations += rec.iterations;
     rows.push_back(rec);
     progress.update(rec);
-    const bool frame = (out.every > 0 && rec.step % out.every == 0) || rec.step == last;
+    const bool frame = (out.every > 0 && rec.step % out.every == 0) || sim->finished();
     if (frame) write_output(rec);
     if (g_stop_requested || seconds_since(last_checkpoint) > kCheckpointEvery_s) {
       if (!frame) write_file_atomic(dir / "response.csv", response_csv(rows));
@@ -198,6 +208,16 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["stable_dt_s"] = sim->explicit_stable_dt();
   j["dt"] = kase.solver.dt;
   j["dt_unit"] = kase.solver.kind == "explicit" ? "s" : "pseudo step (ADR)";
+  j["solver"] = kase.solver.kind;
+  if (const QuasiStaticSolver* qs = sim->quasistatic()) {
+    // With force_evaluations (rejected attempts and commits included) the solver's cost.
+    j["tolerance"] = kase.solver.tolerance;
+    j["increments"] = qs->stats().increments;
+    j["cut_increments"] = qs->stats().cuts;
+    j["worst_residual"] = qs->stats().worst_residual;
+    j["load_level"] = qs->level();
+    j["load_level_unit"] = kase.loading.kind == "displacement" ? "m per layer" : "traction factor";
+  }
   j["peak_stress_MPa"] = peak.stress_MPa;
   j["peak_strain"] = peak.strain;
   j["peak_step"] = peak.step;

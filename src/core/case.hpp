@@ -50,14 +50,27 @@ struct LoadingSpec {
   double sigma_x = 0.0;               // Pa, traction on left/right edges, tension positive
   double sigma_y = 0.0;               // Pa, traction on top/bottom edges
   double ramp_steps = 0;              // traction ramps linearly over this many steps (0 = at once)
+  // Quasi-static solver: the final load level, the signed displacement of each layer (m,
+  // < 0 compresses) for displacement loading; traction loading ends at sigma_x/sigma_y.
+  double end = -6e-4;
 };
 
+// Defaults of the quasi-static solver (cases/README.md says how they were chosen).
+inline constexpr double kQuasiStaticTolerance = 1e-4;
+inline constexpr int kQuasiStaticIncrements = 50;  // max_increment = |end| / this by default
+
 struct SolverSpec {
-  std::string kind = "adr";      // "adr" or "explicit"
+  std::string kind = "adr";      // "adr", "explicit" or "quasistatic"
   int steps = 20000;             // load steps
   double dt = 1.0;  // ADR pseudo step (-) or explicit time step (s); explicit 0 = 0.8 x stable
   int iterations_per_step = 1;   // ADR iterations per load increment (upper bound with tolerance)
   double tolerance = 0.0;        // ADR: stop iterating an increment when |F|/|F_ref| < tolerance
+  // Quasi-static solver: increments of the load level (m, or of the traction factor 0..1),
+  // iterations per attempt, and the share of intact bonds one increment may break.
+  double max_increment = 0;      // 0: |end| / kQuasiStaticIncrements
+  double min_increment = 0;      // 0: max_increment / 256
+  int max_iterations = 20000;
+  double max_broken_share = 1e-3;
   bool surface_correction = true;
 };
 

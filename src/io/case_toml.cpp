@@ -246,18 +246,30 @@ Case parse_root(const toml::table& root, const std::filesystem::path& file) {
     l.sigma_x = s.number("sigma_x", l.sigma_x, Range{-1e10, 1e10}, "Pa");
     l.sigma_y = s.number("sigma_y", l.sigma_y, Range{-1e10, 1e10}, "Pa");
     l.ramp_steps = s.number("ramp_steps", l.ramp_steps, non_negative, "steps");
+    l.end = s.number("end", l.end, Range{-1, 1}, "m (final displacement of each layer)");
     s.finish();
   }
   {
     Section s(subtable(root, "solver"), "solver");
     auto& v = c.solver;
-    v.kind = s.choice("kind", v.kind, {"adr", "explicit"});
+    v.kind = s.choice("kind", v.kind, {"adr", "explicit", "quasistatic"});
+    const bool qs = v.kind == "quasistatic";
     v.steps = s.integer("steps", v.steps, 1, 1000000000);
-    v.dt = s.number("dt", v.kind == "adr" ? 1.0 : 0.0,
-                    v.kind == "adr" ? positive : non_negative,
-                    v.kind == "adr" ? "(pseudo time step)" : "s (0: 0.8 x the stable step)");
+    v.dt = s.number("dt", v.kind == "explicit" ? 0.0 : 1.0,
+                    v.kind == "explicit" ? non_negative : positive,
+                    v.kind == "explicit" ? "s (0: 0.8 x the stable step)" : "(pseudo time step)");
     v.iterations_per_step = s.integer("iterations_per_step", v.iterations_per_step, 1, 1000000);
-    v.tolerance = s.number("tolerance", v.tolerance, Range{0, 1, false, true}, "(relative residual)");
+    v.tolerance = s.number("tolerance", qs ? kQuasiStaticTolerance : v.tolerance,
+                           qs ? Range{0, 1, true, true} : Range{0, 1, false, true},
+                           "(relative residual)");
+    // The load level runs in m (displacement) or as the factor 0..1 of the tractions.
+    const double span = c.loading.kind == "displacement" ? std::abs(c.loading.end) : 1.0;
+    v.max_increment = s.number("max_increment", span / kQuasiStaticIncrements, positive,
+                               "(m, or traction factor)");
+    v.min_increment = s.number("min_increment", v.max_increment / 256,
+                               Range{0, v.max_increment, true, false}, "(<= max_increment)");
+    v.max_iterations = s.integer("max_iterations", v.max_iterations, 1, 100000000);
+    v.max_broken_share = s.number("max_broken_share", v.max_broken_share, Range{0, 1, true, false}, "");
     v.surface_correction = s.boolean("surface_correction", v.surface_correction);
     s.finish();
   }
@@ -282,6 +294,9 @@ Case parse_root(const toml::table& root, const std::filesystem::path& file) {
   }
   read_flaws(root, c);
 
+  if (c.solver.kind == "quasistatic" && c.loading.kind == "displacement" && c.loading.end == 0.0)
+    throw CaseError("loading.end", "must not be 0 for solver.kind = \"quasistatic\": it is the "
+                                   "final displacement of each layer (m, < 0 compresses)");
   if (c.grid.kind == "mesh" && c.loading.kind == "displacement")
     throw CaseError("grid.kind", "\"mesh\" supports loading.kind = \"traction\" only: boundary "
                                  "layers are rows of the uniform grid");

@@ -47,7 +47,10 @@ std::string to_toml(const Case& c) {
   const auto& l = c.loading;
   line("kind", str(l.kind), "");
   if (l.kind == "displacement") {
-    line("rate", num(l.rate), c.solver.kind == "adr" ? "m per step, each layer" : "m/s, each layer");
+    if (c.solver.kind == "quasistatic")
+      line("end", num(l.end), "m, final displacement of each layer");
+    else
+      line("rate", num(l.rate), c.solver.kind == "adr" ? "m per step, each layer" : "m/s, each layer");
     line("layers", std::to_string(l.layers), "rows of boundary points");
     line("lateral", str(l.lateral), "");
   } else {
@@ -58,8 +61,16 @@ std::string to_toml(const Case& c) {
   t += "\n[solver]\n";
   const auto& v = c.solver;
   line("kind", str(v.kind), "");
-  line("steps", std::to_string(v.steps), "");
-  line("dt", num(v.dt), v.kind == "adr" ? "pseudo time step" : "s");
+  if (v.kind == "quasistatic") {
+    line("tolerance", num(v.tolerance), "relative residual of every increment");
+    line("max_increment", num(v.max_increment), l.kind == "displacement" ? "m" : "traction factor");
+    line("min_increment", num(v.min_increment), l.kind == "displacement" ? "m" : "traction factor");
+    line("max_iterations", std::to_string(v.max_iterations), "per attempt of an increment");
+    line("max_broken_share", num(v.max_broken_share), "of the intact bonds, per increment");
+  } else {
+    line("steps", std::to_string(v.steps), "");
+    line("dt", num(v.dt), v.kind == "adr" ? "pseudo time step" : "s");
+  }
   if (v.kind == "adr") {
     line("iterations_per_step", std::to_string(v.iterations_per_step), "");
     line("tolerance", num(v.tolerance), "relative residual, 0 = fixed iterations");

@@ -1,1 +1,1 @@
-target_sources(pdp_core PRIVATE boundary.cpp force_model.cpp explicit.cpp adr.cpp simulation.cpp)
+target_sources(pdp_core PRIVATE boundary.cpp force_model.cpp explicit.cpp adr.cpp simulation.cpp quasistatic.cpp)

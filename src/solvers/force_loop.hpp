@@ -36,25 +36,33 @@ inline typename Law::History& history_at(typename Law::History* h, std::int64_t 
 
 // One directed bond i -> j: stretch, law, breakage (the coefficient zeroed for good) and the
 // force density c g cf e/|e| added to (fx, fy). Returns 1 if the bond broke now.
-template <BondLaw Law>
+// Commit = false is the trial evaluation of the quasi-static solver: the same force, with the
+// history and the coefficient left as they are (a copy of the history takes the update), so
+// the iterates of an increment cannot damage or break bonds; it returns 1 for a bond that
+// would break if this state were committed.
+template <bool Commit = true, BondLaw Law>
 inline int bond_force(const Law& law, double c, double xix, double xiy, double len, double etax,
                       double etay, double& coef, typename Law::History& hist, double& fx,
                       double& fy) {
   const double ex = xix + etax, ey = xiy + etay;
   const double rr = std::sqrt(ex * ex + ey * ey);
   const double s = bond_stretch(xix, xiy, len, etax, etay, rr);
-  const double g = law.g_over_c(s, hist);
-  const bool broken = law.breaks(s, hist);
+  typename Law::History trial_hist;
+  if constexpr (!Commit) trial_hist = hist;
+  typename Law::History& h = Commit ? hist : trial_hist;
+  const double g = law.g_over_c(s, h);
+  const bool broken = law.breaks(s, h);
   const double c0 = coef;
   const double cf = broken ? 0.0 : c0;
-  if (broken) coef = 0.0;  // masked store: intact bonds are not written back
+  if constexpr (Commit)
+    if (broken) coef = 0.0;  // masked store: intact bonds are not written back
   const double scale = c * g * cf / rr;
   fx += scale * ex;
   fy += scale * ey;
   return (broken && c0 != 0.0) ? 1 : 0;
 }
 
-template <BondLaw Law>
+template <bool Commit, BondLaw Law>
 std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
                             Fields& f) {
   const Lattice& L = body.lattice;
@@ -82,7 +90,7 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
       typename Law::History none{};
 #pragma omp simd reduction(+ : breaks)
       for (std::int64_t i = begin; i < end; ++i)
-        breaks += bond_force(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i],
+        breaks += bond_force<Commit>(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i],
                              coef[i], history_at<Law>(h, i, none), fx[i], fy[i]);
     }
     row_breaks[r] = breaks;
@@ -92,7 +100,7 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
   return total;
 }
 
-template <BondLaw Law>
+template <bool Commit, BondLaw Law>
 std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
                         Fields& f) {
   const CsrBonds& s = *body.csr;
@@ -110,7 +118,7 @@ std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::H
     typename Law::History none{};
     for (std::int64_t b = s.offsets[i]; b < s.offsets[i + 1]; ++b) {
       const std::int64_t j = s.j[b];
-      total += bond_force(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i], uy[j] - uy[i],
+      total += bond_force<Commit>(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i], uy[j] - uy[i],
                           coef[b], history_at<Law>(h, b, none), fx, fy);
     }
     f.fx[i] = fx;
@@ -119,12 +127,15 @@ std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::H
   return total;
 }
 
-// Computes f = sum_j g(s) e/|e| V_j beta_ij into fields.fx/fy, breaks bonds for good
-// (zeroing their coefficient) and returns the number of directed bonds that broke now.
-template <BondLaw Law>
+// Computes f = sum_j g(s) e/|e| V_j beta_ij into fields.fx/fy. Commit: updates the history,
+// breaks bonds for good (zeroing their coefficient) and returns the number of directed bonds
+// that broke now. Trial (Commit = false): the forces of the same state with history and
+// coefficients read only; returns the bonds that committing this state would break.
+template <bool Commit = true, BondLaw Law>
 std::int64_t internal_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
                              Fields& f) {
-  return body.is_mesh() ? csr_forces(body, law, hist, f) : stencil_forces(body, law, hist, f);
+  return body.is_mesh() ? csr_forces<Commit>(body, law, hist, f)
+                        : stencil_forces<Commit>(body, law, hist, f);
 }
 
 }  // namespace pdp

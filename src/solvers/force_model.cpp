@@ -18,6 +18,7 @@ class BondForces final : public ForceModel {
     if constexpr (Law::kHasHistory) hist_.assign(body.coef.size(), typename Law::History{});
   }
   std::int64_t compute(Fields& f) override { return internal_forces(body_, law_, hist_, f); }
+  std::int64_t trial(Fields& f) override { return internal_forces<false>(body_, law_, hist_, f); }
   PointObservables observe(const Fields& f, bool damage, bool bond_damage,
                            bool energy) const override {
     return point_observables(body_, law_, hist_, f, damage, bond_damage, energy);

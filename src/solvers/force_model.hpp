@@ -17,6 +17,9 @@ class ForceModel {
   virtual ~ForceModel() = default;
   // Internal force density into f.fx/f.fy; returns directed bonds broken by this call.
   virtual std::int64_t compute(Fields& f) = 0;
+  // The same forces with the bond history and breakage of the last compute() frozen (the
+  // quasi-static solver's trial state); returns the bonds that compute() would break here.
+  virtual std::int64_t trial(Fields& f) = 0;
   virtual PointObservables observe(const Fields& f, bool damage, bool bond_damage,
                                    bool energy) const = 0;
   // Per-bond history for checkpoints (raw bytes; empty for laws without history).

@@ -2,6 +2,7 @@
 // a time. Output and progress are the caller's (app/), so this layer writes nothing.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "solvers/boundary.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/integrator.hpp"
+#include "solvers/quasistatic.hpp"
 
 namespace pdp {
 
@@ -21,7 +23,9 @@ struct StepRecord {
   std::int64_t broken = 0;  // directed bonds broken since the start (flaw cuts excluded)
   double damping = 0;       // ADR c^n
   double residual = 0;      // ADR relative residual after the step
-  int iterations = 0;       // ADR iterations spent on the step
+  int iterations = 0;       // ADR iterations (quasi-static: force evaluations) on the step
+  int cuts = 0;             // quasi-static: attempts of the increment rejected and halved
+  bool partial = false;     // stopped inside a quasi-static increment: not a response row
 };
 
 struct Timings {
@@ -35,7 +39,13 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  StepRecord advance();  // the next load step
+  StepRecord advance();  // the next load step (quasi-static: the next converged increment)
+  // True once the last step is done (quasi-static: the load reached loading.end).
+  bool finished() const { return qs_ ? qs_->finished() : step_ >= case_.solver.steps; }
+  // Polled inside a quasi-static increment; when it returns true advance() returns a
+  // partial record and the increment's state stays for a checkpoint.
+  void set_stop(std::function<bool()> stop) { stop_ = std::move(stop); }
+  const QuasiStaticSolver* quasistatic() const { return qs_ ? &*qs_ : nullptr; }
   int step() const { return step_; }
   const Body& body() const { return body_; }
   const Fields& fields() const { return fields_; }
@@ -60,6 +70,8 @@ class Simulation {
   std::unique_ptr<ForceModel> forces_;
   std::optional<ExplicitIntegrator> explicit_;
   std::optional<AdrIntegrator> adr_;
+  std::optional<QuasiStaticSolver> qs_;
+  std::function<bool()> stop_;
   double stable_dt_ = 0;
   int step_ = 0;
   std::int64_t broken_ = 0;

@@ -37,6 +37,8 @@ Simulation::Simulation(const Case& kase, Body body)
     explicit_.emplace(body_, boundary_, case_.material.density, case_.solver.dt);
     apply_loads(0);
     explicit_->start(fields_, *forces_);
+  } else if (case_.solver.kind == "quasistatic") {
+    qs_.emplace(case_, body_, boundary_);
   } else {
     adr_.emplace(body_, boundary_, case_.solver.dt);
   }
@@ -64,7 +66,22 @@ StepRecord Simulation::advance() {
   StepRecord rec;
   rec.step = n;
   double force_s = 0;
-  if (explicit_) {
+  double opened = 0;
+  if (qs_) {
+    IncrementResult inc;
+    if (!qs_->increment(fields_, *forces_, stop_, inc)) {
+      rec.partial = true;
+      return rec;
+    }
+    broken_ += inc.broken;
+    force_s = inc.force_s;
+    rec.time = inc.level;
+    rec.iterations = inc.evaluations;
+    rec.cuts = inc.cuts;
+    rec.residual = inc.residual;
+    rec.damping = inc.damping;
+    opened = inc.opening;
+  } else if (explicit_) {
     const IterationStats st =
         explicit_->step(fields_, *forces_, [&](Fields&) { apply_loads(n); });
     broken_ += st.broken;
@@ -85,9 +102,10 @@ StepRecord Simulation::advance() {
     }
     rec.time = n;
   }
+  if (!qs_) opened = opening(n);
   // Explicit: forces at the end of the step. ADR: forces of the last iteration's evaluation.
   rec.axial_stress = boundary_.axial_stress(fields_);
-  rec.axial_strain = boundary_.axial_strain(fields_, opening(n));
+  rec.axial_strain = boundary_.axial_strain(fields_, opened);
   rec.broken = broken_;
   // A non-finite response means the integration diverged: stop rather than write garbage.
   if (!std::isfinite(rec.axial_stress + rec.axial_strain + rec.residual + rec.damping))
@@ -109,6 +127,7 @@ void Simulation::write_checkpoint(std::ostream& out) const {
     write_vec(out, *v);
   forces_->write_history(out);
   if (adr_) adr_->write(out);
+  if (qs_) qs_->write(out);
 }
 
 void Simulation::read_checkpoint(std::istream& in) {
@@ -119,6 +138,7 @@ void Simulation::read_checkpoint(std::istream& in) {
     read_vec(in, *v);
   forces_->read_history(in);
   if (adr_) adr_->read(in);
+  if (qs_) qs_->read(in);
   if (!in) throw std::runtime_error("checkpoint is truncated or does not match this case");
 }
 

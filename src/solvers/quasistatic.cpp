@@ -1,0 +1,248 @@
+#include "solvers/quasistatic.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "solvers/integrator.hpp"
+
+namespace pdp {
+
+namespace {
+constexpr double kMaxDamping = 1.9;        // as adr.cpp: c^n < 2 (docs/model.md 6.2)
+constexpr std::int64_t kMeshBlock = 4096;  // points per partial sum of a mesh body
+
+template <class T>
+void put(std::ostream& out, const T& v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(std::istream& in, T& v) {
+  in.read(reinterpret_cast<char*>(&v), sizeof v);
+}
+void put_vec(std::ostream& out, const std::vector<double>& v) {
+  out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(double)));
+}
+void get_vec(std::istream& in, std::vector<double>& v) {
+  in.read(reinterpret_cast<char*>(v.data()), std::streamsize(v.size() * sizeof(double)));
+}
+}  // namespace
+
+QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const Boundary& boundary)
+    : body_(body),
+      boundary_(boundary),
+      displacement_(kase.loading.kind == "displacement"),
+      sigma_x_(kase.loading.sigma_x),
+      sigma_y_(kase.loading.sigma_y),
+      end_(displacement_ ? kase.loading.end : 1.0),
+      tol_(kase.solver.tolerance),
+      max_inc_(kase.solver.max_increment),
+      min_inc_(kase.solver.min_increment),
+      max_share_(kase.solver.max_broken_share),
+      max_it_(kase.solver.max_iterations),
+      lambda_(AdrIntegrator::fictitious_density(body, kase.solver.dt)),
+      ux0_(body.n(), 0.0),
+      uy0_(body.n(), 0.0),
+      uxp_(body.n(), 0.0),
+      uyp_(body.n(), 0.0),
+      fpx_(body.n(), 0.0),
+      fpy_(body.n(), 0.0) {
+  intact_ = body.bonds() - body.prebroken;
+  h_ = std::copysign(std::min(max_inc_, std::abs(end_)), end_);
+}
+
+void QuasiStaticSolver::apply_load(Fields& f, double level) const {
+  if (displacement_)
+    boundary_.prescribe(f, opening(level), 0.0);
+  else
+    boundary_.set_traction(f, level * sigma_x_, level * sigma_y_);
+}
+
+void QuasiStaticSolver::start_attempt(Fields& f) {
+  // Linear extrapolation of the path to the new level: exact while the response is linear.
+  const double r = have_prev_ ? h_ / last_h_ : 0.0;
+  const auto& mx = boundary_.free_x();
+  const auto& my = boundary_.free_y();
+  const std::int64_t n = body_.n();
+#pragma omp parallel for simd schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    f.ux[i] = ux0_[i] + mx[i] * r * (ux0_[i] - uxp_[i]);
+    f.uy[i] = uy0_[i] + my[i] * r * (uy0_[i] - uyp_[i]);
+    f.vx[i] = f.vy[i] = 0.0;
+  }
+  apply_load(f, level_ + h_);
+  in_attempt_ = true;
+  first_ = true;
+  it_ = 0;
+  damping_ = 0;
+}
+
+void QuasiStaticSolver::cut(Fields& f, const char* why) {
+  const double h = 0.5 * h_;
+  if (std::abs(h) < min_inc_ * (1 - 1e-12))
+    throw std::runtime_error(fmt::format(
+        "quasi-static increment from load level {:.6g} did not converge ({}) even at "
+        "solver.min_increment = {:.4g}: raise solver.max_iterations (now {}) or lower "
+        "solver.min_increment, or loosen solver.tolerance (now {:.3g})",
+        level_, why, min_inc_, max_it_, tol_));
+  h_ = h;
+  ++pending_.cuts;
+  ++stats_.cuts;
+  start_attempt(f);
+}
+
+double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& would_break,
+                                  double& force_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  would_break = forces.trial(f);
+  force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++pending_.evaluations;
+
+  const auto& mx = boundary_.free_x();
+  const auto& my = boundary_.free_y();
+  const double inv_lambda = 1.0 / lambda_;
+  const std::int64_t n = body_.n();
+  const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
+  const std::int64_t blocks = (n + block - 1) / block;
+  // Partial sums per fixed block, added in block order: the same for any thread count.
+  std::vector<double> num(blocks, 0.0), den(blocks, 0.0), res(blocks, 0.0), ref(blocks, 0.0);
+  const bool first = first_;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < blocks; ++r) {
+    double a = 0, b = 0, c = 0, d = 0;
+    for (std::int64_t i = r * block; i < std::min(n, (r + 1) * block); ++i) {
+      if (!body_.present(i)) continue;
+      const double Fx = f.fx[i] + f.bx[i], Fy = f.fy[i] + f.by[i];
+      // The residual of adr.cpp: free DOFs against the forces on loaded ones.
+      c += mx[i] * Fx * Fx + my[i] * Fy * Fy;
+      d += (1.0 - mx[i]) * f.fx[i] * f.fx[i] + (1.0 - my[i]) * f.fy[i] * f.fy[i] +
+           f.bx[i] * f.bx[i] + f.by[i] * f.by[i];
+      if (first) continue;
+      // Eqs. 32-33 as in adr.cpp, weighted by the whole displacement: dominated by the
+      // elastic bulk, so a softening zone does not turn the estimate negative.
+      const double ux = f.ux[i], uy = f.uy[i];
+      if (mx[i] != 0.0 && f.vx[i] != 0.0) a += ux * ux * -(Fx - fpx_[i]) * inv_lambda / f.vx[i];
+      if (my[i] != 0.0 && f.vy[i] != 0.0) a += uy * uy * -(Fy - fpy_[i]) * inv_lambda / f.vy[i];
+      b += mx[i] * ux * ux + my[i] * uy * uy;
+    }
+    num[r] = a, den[r] = b, res[r] = c, ref[r] = d;
+  }
+  double sn = 0, sd = 0, sr = 0, sf = 0;
+  for (std::int64_t r = 0; r < blocks; ++r) sn += num[r], sd += den[r], sr += res[r], sf += ref[r];
+  const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
+  if (residual < tol_ || (sr == 0.0)) return residual;  // converged: leave u as evaluated
+
+  // A non-positive quotient (a softening mode dominates) keeps the last damping rather than
+  // none: undamped, the iterates of an unstable increment would oscillate for long.
+  double cn = damping_;
+  if (!first && sd > 0 && sn > 0) cn = std::min(2.0 * std::sqrt(sn / sd), kMaxDamping);
+  damping_ = cn;
+#pragma omp parallel for simd schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double Fx = (f.fx[i] + f.bx[i]) * mx[i], Fy = (f.fy[i] + f.by[i]) * my[i];
+    if (first) {  // Eq. 30, n = 0 (pseudo step dt = 1)
+      f.vx[i] = 0.5 * Fx * inv_lambda;
+      f.vy[i] = 0.5 * Fy * inv_lambda;
+    } else {  // Eq. 30
+      f.vx[i] = mx[i] * ((2.0 - cn) * f.vx[i] + 2.0 * Fx * inv_lambda) / (2.0 + cn);
+      f.vy[i] = my[i] * ((2.0 - cn) * f.vy[i] + 2.0 * Fy * inv_lambda) / (2.0 + cn);
+    }
+    f.ux[i] += f.vx[i];
+    f.uy[i] += f.vy[i];
+    fpx_[i] = Fx;
+    fpy_[i] = Fy;
+  }
+  first_ = false;
+  ++it_;
+  return residual;
+}
+
+bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces,
+                                  const std::function<bool()>& stop, IncrementResult& out) {
+  if (!in_attempt_) {
+    pending_ = IncrementResult{};
+    const double left = end_ - level_;
+    if (std::abs(h_) > std::abs(left)) h_ = left;
+    start_attempt(f);
+  }
+  for (;;) {
+    if (stop && stop()) return false;
+    std::int64_t would_break = 0;
+    const double residual = iterate(f, forces, would_break, pending_.force_s);
+    pending_.residual = residual;
+    pending_.damping = damping_;
+    if (!(residual < tol_)) {
+      if (!std::isfinite(residual))
+        cut(f, "the iteration diverged");
+      else if (it_ >= max_it_)
+        cut(f, fmt::format("residual {:.3g} after solver.max_iterations", residual).c_str());
+      continue;
+    }
+    const bool at_floor = std::abs(0.5 * h_) < min_inc_ * (1 - 1e-12);
+    // The stress in the loading direction (axial_stress is positive in compression).
+    const double stress = boundary_.axial_stress(f) * (end_ < 0 ? 1.0 : -1.0);
+    if (!at_floor && double(would_break) > max_share_ * double(intact_)) {
+      cut(f, "too many bonds break");
+      continue;
+    }
+    // Near a peak the slope of the response falls fast: an increment whose secant slope is
+    // under half the last one's (a fall after a rise included) is halved, so the peak is
+    // approached in increments down to min_increment instead of stepped over.
+    const double slope = (stress - stress_) / std::abs(h_);
+    if (!at_floor && displacement_ && rising_ && slope < 0.5 * slope_) {
+      cut(f, "the slope of the response falls: a peak is near");
+      continue;
+    }
+    // Accept: commit the converged state (same forces, history updated, bonds broken).
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t broken = forces.compute(f);
+    pending_.force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++pending_.evaluations;
+    pending_.broken = broken;
+    intact_ -= broken;
+    rising_ = slope > 0;
+    slope_ = slope;
+    stress_ = stress;
+    const bool easy = broken == 0 && pending_.cuts == 0 && it_ < max_it_ / 4;
+    level_ += h_;
+    if (std::abs(end_ - level_) <= 1e-12 * std::abs(end_)) level_ = end_;
+    uxp_.swap(ux0_);
+    uyp_.swap(uy0_);
+    ux0_ = f.ux;
+    uy0_ = f.uy;
+    have_prev_ = true;
+    last_h_ = h_;
+    if (easy) h_ = std::copysign(std::min(max_inc_, 2.0 * std::abs(h_)), h_);
+    in_attempt_ = false;
+    pending_.level = level_;
+    pending_.opening = opening(level_);
+    ++stats_.increments;
+    stats_.evaluations += pending_.evaluations;
+    stats_.worst_residual = std::max(stats_.worst_residual, residual);
+    out = pending_;
+    return true;
+  }
+}
+
+void QuasiStaticSolver::write(std::ostream& out) const {
+  put(out, level_), put(out, last_h_), put(out, stress_), put(out, slope_), put(out, rising_);
+  put(out, have_prev_);
+  put(out, intact_), put(out, in_attempt_), put(out, first_), put(out, h_), put(out, damping_);
+  put(out, it_), put(out, pending_), put(out, stats_);
+  for (const auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) put_vec(out, *v);
+}
+
+void QuasiStaticSolver::read(std::istream& in) {
+  get(in, level_), get(in, last_h_), get(in, stress_), get(in, slope_), get(in, rising_);
+  get(in, have_prev_);
+  get(in, intact_), get(in, in_attempt_), get(in, first_), get(in, h_), get(in, damping_);
+  get(in, it_), get(in, pending_), get(in, stats_);
+  for (auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) get_vec(in, *v);
+}
+
+}  // namespace pdp

@@ -1,0 +1,97 @@
+// The quasi-static solver (docs/model.md 6.3): the load grows in increments and every increment
+// is brought to equilibrium, to a relative residual below solver.tolerance, before the next.
+//
+// Within an increment the bond history and breakage of the last converged state are frozen
+// (ForceModel::trial): the iterates are a path-independent nonlinear elastic problem, so their
+// transients cannot damage or break bonds; the converged state is then committed
+// (ForceModel::compute at the same displacement, which gives the same forces and updates the
+// history). This is the implicit (backward Euler) update of the history; a bond loaded
+// monotonically within an increment follows its envelope exactly, so increments can be large.
+//
+// The inner iteration is adaptive dynamic relaxation (Eqs. 29-33) restarted at each attempt
+// from a linear extrapolation of the last two converged states (exact for a linear response),
+// its damping from the Rayleigh quotient of Eqs. 32-33 (kept when that turns non-positive).
+//
+// Increments adapt: an attempt is rejected and its increment halved when it does not converge
+// within solver.max_iterations, when it would break more than solver.max_broken_share of the
+// intact bonds, or when its secant slope of the stress falls under half the last increment's
+// (a peak is near: it is approached down to solver.min_increment, not stepped over). At min_increment a
+// non-converging attempt is an error naming the keys to change; too many breaks or a fall
+// there is accepted (sudden failure). An increment grows (x2, up to solver.max_increment)
+// after one that converged without breaking bonds in under a quarter of the iterations.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <vector>
+
+#include "core/body.hpp"
+#include "solvers/boundary.hpp"
+#include "solvers/force_model.hpp"
+
+namespace pdp {
+
+struct IncrementResult {
+  double level = 0;          // load level reached: m per layer, or the traction factor
+  double opening = 0;        // gap change for the axial strain, m
+  double residual = 0;       // relative residual reached
+  double damping = 0;        // last ADR damping coefficient
+  int evaluations = 0;       // force evaluations spent, rejected attempts and commit included
+  int cuts = 0;              // attempts rejected on the way
+  std::int64_t broken = 0;   // directed bonds broken at commit
+  double force_s = 0;        // wall time in the force loop
+};
+
+struct QuasiStaticStats {
+  int increments = 0, cuts = 0;
+  std::int64_t evaluations = 0;
+  double worst_residual = 0;
+};
+
+class QuasiStaticSolver {
+ public:
+  QuasiStaticSolver(const Case& kase, const Body& body, const Boundary& boundary);
+
+  // Brings the next increment to equilibrium and commits it. Returns false, leaving the
+  // attempt's state for a checkpoint, when `stop` returns true (polled every iteration).
+  bool increment(Fields& f, ForceModel& forces, const std::function<bool()>& stop,
+                 IncrementResult& out);
+  bool finished() const { return level_ == end_; }
+  double level() const { return level_; }
+  const QuasiStaticStats& stats() const { return stats_; }
+
+  void write(std::ostream& out) const;
+  void read(std::istream& in);
+
+ private:
+  // The one place the load level reaches the boundary: layer displacement or traction factor.
+  void apply_load(Fields& f, double level) const;
+  double opening(double level) const { return displacement_ ? 2.0 * level : 0.0; }
+  void start_attempt(Fields& f);
+  // One ADR iteration of the attempt on trial forces; returns the residual before the update.
+  double iterate(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s);
+  void cut(Fields& f, const char* why);
+
+  const Body& body_;
+  const Boundary& boundary_;
+  bool displacement_;
+  double sigma_x_, sigma_y_;
+  double end_, tol_, max_inc_, min_inc_, max_share_;
+  int max_it_;
+  double lambda_;
+
+  // Committed history of the path.
+  double level_ = 0, last_h_ = 0, stress_ = 0, slope_ = 0;  // stress along the load
+  bool rising_ = false, have_prev_ = false;
+  std::int64_t intact_ = 0;
+  std::vector<double> ux0_, uy0_, uxp_, uyp_;  // last and previous converged displacements
+  // The current attempt.
+  bool in_attempt_ = false, first_ = true;
+  double h_ = 0, damping_ = 0;
+  int it_ = 0;
+  IncrementResult pending_;
+  std::vector<double> fpx_, fpy_;  // F^(n-1) of the ADR iteration, free DOFs
+  QuasiStaticStats stats_;
+};
+
+}  // namespace pdp
