@@ -1,17 +1,42 @@
 // pdpipe: bond-based peridynamics for rock-like materials, from case file to images.
+#include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include <CLI/CLI.hpp>
+#include <omp.h>
+#include <unistd.h>
 
 #include "app/commands.hpp"
+#include "app/version.hpp"
+#include "io/case_schema.hpp"
 #include "pipeline/image_diff.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/x_server.hpp"
 
+namespace {
+
+// OpenMP threads that finish a parallel loop first spin at its barrier (libgomp: 300000 spins)
+// before they sleep. On a shared machine, a spinning thread takes the CPU from its team mate
+// that shares a core with another busy process, and 2 threads ran 6-10x slower than 1 (three
+// barriers per step). Waiting passively costs next to nothing on an idle machine
+// (bench/busy_core.sh). libgomp reads its environment when it is loaded, before main, so the
+// default is set by executing the program once more; a user's own setting is kept.
+void default_to_passive_wait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then run with the spinning default
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  default_to_passive_wait(argv);
   using namespace pdp::app;
   CLI::App app{"pdpipe: crack growth in rock-like materials with bond-based peridynamics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("pdpipe ") + pdpipe_version() + " (commit " +
+                                        git_commit() + ")");
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "Run a case (the built-in default when none is given)");
@@ -22,13 +47,25 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "Replace an existing run folder");
   run_cmd->add_flag("--resume", run.resume, "Continue a stopped run from its checkpoint (CASE is the run folder)");
   run_cmd->add_flag("!--no-render", run.render, "Skip the images at the end");
+  run_cmd->add_option("--set", run.sets, "Override a key of the case, e.g. --set grid.dx=1e-3 (repeatable; validated like the file)")->allow_extra_args(false);
+  run_cmd->add_flag("--default", run.use_default, "Run the built-in default case (as with no CASE)");
+  run_cmd->add_option("--checkpoint-minutes", run.checkpoint_minutes,
+                      "Wall-clock minutes between checkpoints after the first frame (default: output.checkpoint_minutes)")
+      ->check(CLI::PositiveNumber);
+
+  bool keys_markdown = false;
+  auto* keys_cmd = app.add_subcommand("keys", "List every case-file key: unit, default, allowed values, meaning");
+  keys_cmd->add_flag("--markdown", keys_markdown, "The table of cases/README.md (between its key-table markers)");
 
   BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "Time the force loop and update on a synthetic elastic plate");
   bench_cmd->add_option("--points", bench.points, "Number of points")->check(CLI::Range(100L, 100000000L));
   bench_cmd->add_option("--m", bench.m, "Horizon in grid spacings")->check(CLI::Range(1, 10));
   bench_cmd->add_option("--steps", bench.steps, "Steps to time")->check(CLI::Range(1, 1000000));
-  bench_cmd->add_option("--model", bench.model, "Bond law")->check(CLI::IsMember({"pmb", "rock"}));
+  std::map<std::string, pdp::MaterialModel> models;
+  for (const auto& name : pdp::names_of<pdp::MaterialModel>())
+    models[name] = *pdp::enum_named<pdp::MaterialModel>(name);
+  bench_cmd->add_option("--model", bench.model, "Bond law")->transform(CLI::CheckedTransformer(models));
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
 
   GeometryArgs geo;
@@ -52,7 +89,9 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--horizon", study.horizon, "Horizon of the fixed-horizon series, m");
   study_cmd->add_option("--ms", study.ms, "m values of the fixed-horizon series")->delimiter(',');
   study_cmd->add_option("--threads", study.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
-  study_cmd->add_flag("--force", study.force, "Replace an existing study folder");
+  auto* study_force = study_cmd->add_flag("--force", study.force, "Replace an existing study folder");
+  study_cmd->add_flag("--resume", study.resume, "Continue a stopped study (also what a rerun without --force does)")
+      ->excludes(study_force);
 
   pdp::pipeline::RenderOptions render;
   std::filesystem::path render_dir;
@@ -77,8 +116,15 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--max", diff_max, "Largest accepted difference (about the number of clearly different pixels)");
 
   CLI11_PARSE(app, argc, argv);
+  // One place for the thread count of every computing command (0: OpenMP's default).
+  const int threads = *run_cmd ? run.threads : *bench_cmd ? bench.threads : *study_cmd ? study.threads : 0;
+  if (threads > 0) omp_set_num_threads(threads);
   try {
     if (*run_cmd) return run_command(run);
+    if (*keys_cmd) {
+      std::cout << (keys_markdown ? pdp::keys_markdown() : pdp::keys_text());
+      return 0;
+    }
     if (*bench_cmd) return bench_command(bench);
     if (*geo_cmd) return geometry_command(geo);
     if (*law_cmd) return bondlaw_command(law);

@@ -33,12 +33,10 @@ void get_vec(std::istream& in, std::vector<double>& v) {
 }
 }  // namespace
 
-QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const Boundary& boundary)
+QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const Load& load)
     : body_(body),
-      boundary_(boundary),
-      displacement_(kase.loading.kind == "displacement"),
-      sigma_x_(kase.loading.sigma_x),
-      sigma_y_(kase.loading.sigma_y),
+      load_(load),
+      displacement_(kase.loading.kind == LoadingKind::Displacement),
       end_(displacement_ ? kase.loading.end : 1.0),
       tol_(kase.solver.tolerance),
       max_inc_(kase.solver.max_increment),
@@ -56,18 +54,11 @@ QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const B
   h_ = std::copysign(std::min(max_inc_, std::abs(end_)), end_);
 }
 
-void QuasiStaticSolver::apply_load(Fields& f, double level) const {
-  if (displacement_)
-    boundary_.prescribe(f, opening(level), 0.0);
-  else
-    boundary_.set_traction(f, level * sigma_x_, level * sigma_y_);
-}
-
 void QuasiStaticSolver::start_attempt(Fields& f) {
   // Linear extrapolation of the path to the new level: exact while the response is linear.
   const double r = have_prev_ ? h_ / last_h_ : 0.0;
-  const auto& mx = boundary_.free_x();
-  const auto& my = boundary_.free_y();
+  const auto& mx = load_.free_x();
+  const auto& my = load_.free_y();
   const std::int64_t n = body_.n();
 #pragma omp parallel for simd schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -103,8 +94,8 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++pending_.evaluations;
 
-  const auto& mx = boundary_.free_x();
-  const auto& my = boundary_.free_y();
+  const auto& mx = load_.free_x();
+  const auto& my = load_.free_y();
   const double inv_lambda = 1.0 / lambda_;
   const std::int64_t n = body_.n();
   const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
@@ -184,8 +175,8 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces,
       continue;
     }
     const bool at_floor = std::abs(0.5 * h_) < min_inc_ * (1 - 1e-12);
-    // The stress in the loading direction (axial_stress is positive in compression).
-    const double stress = boundary_.axial_stress(f) * (end_ < 0 ? 1.0 : -1.0);
+    // The stress in the loading direction (Load::stress is positive in compression).
+    const double stress = load_.stress(f) * (load_.sense() == Sense::Compression ? 1.0 : -1.0);
     if (!at_floor && double(would_break) > max_share_ * double(intact_)) {
       cut(f, "too many bonds break");
       continue;
@@ -220,7 +211,6 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces,
     if (easy) h_ = std::copysign(std::min(max_inc_, 2.0 * std::abs(h_)), h_);
     in_attempt_ = false;
     pending_.level = level_;
-    pending_.opening = opening(level_);
     ++stats_.increments;
     stats_.evaluations += pending_.evaluations;
     stats_.worst_residual = std::max(stats_.worst_residual, residual);

@@ -26,14 +26,14 @@
 #include <vector>
 
 #include "core/body.hpp"
-#include "solvers/boundary.hpp"
+#include "core/case.hpp"
 #include "solvers/force_model.hpp"
+#include "solvers/loads/load.hpp"
 
 namespace pdp {
 
 struct IncrementResult {
   double level = 0;          // load level reached: m per layer, or the traction factor
-  double opening = 0;        // gap change for the axial strain, m
   double residual = 0;       // relative residual reached
   double damping = 0;        // last ADR damping coefficient
   int evaluations = 0;       // force evaluations spent, rejected attempts and commit included
@@ -50,7 +50,7 @@ struct QuasiStaticStats {
 
 class QuasiStaticSolver {
  public:
-  QuasiStaticSolver(const Case& kase, const Body& body, const Boundary& boundary);
+  QuasiStaticSolver(const Case& kase, const Body& body, const Load& load);
 
   // Brings the next increment to equilibrium and commits it. Returns false, leaving the
   // attempt's state for a checkpoint, when `stop` returns true (polled every iteration).
@@ -64,18 +64,17 @@ class QuasiStaticSolver {
   void read(std::istream& in);
 
  private:
-  // The one place the load level reaches the boundary: layer displacement or traction factor.
-  void apply_load(Fields& f, double level) const;
-  double opening(double level) const { return displacement_ ? 2.0 * level : 0.0; }
+  // The one place the load level reaches the load: layer displacement or traction factor,
+  // held still (rate 0) while the increment relaxes.
+  void apply_load(Fields& f, double level) const { load_.apply(f, level, 0.0); }
   void start_attempt(Fields& f);
   // One ADR iteration of the attempt on trial forces; returns the residual before the update.
   double iterate(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s);
   void cut(Fields& f, const char* why);
 
   const Body& body_;
-  const Boundary& boundary_;
+  const Load& load_;
   bool displacement_;
-  double sigma_x_, sigma_y_;
   double end_, tol_, max_inc_, min_inc_, max_share_;
   int max_it_;
   double lambda_;

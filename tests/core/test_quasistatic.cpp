@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/build_body.hpp"
+#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 #include "io/run_table.hpp"
 #include "materials/rock.hpp"
@@ -35,9 +35,9 @@ Case small_compression() {
   c.specimen.height = 0.04;
   c.grid.dx = 1e-3;
   c.grid.m = 3;
-  c.material.model = "rock";
+  c.material.model = MaterialModel::Rock;
   c.loading.end = -8.1e-5;  // just before the peak; bonds break from -7.5e-5 on
-  c.solver.kind = "quasistatic";
+  c.solver.kind = SolverKind::Quasistatic;
   c.solver.tolerance = 1e-4;
   c.solver.max_increment = 1e-5;
   c.solver.min_increment = 1e-5 / 16;
@@ -46,9 +46,25 @@ Case small_compression() {
 
 }  // namespace
 
+TEST(QuasiStatic, CaseFileDefaultsFollowTheLoadAndRoundTrip) {
+  const Case c = parse_case("[loading]\nend = -2e-4\n[solver]\nkind = \"quasistatic\"\n", "qs.toml");
+  EXPECT_EQ(c.solver.kind, SolverKind::Quasistatic);
+  EXPECT_EQ(c.solver.tolerance, kQuasiStaticTolerance);
+  EXPECT_EQ(c.solver.max_increment, 2e-4 / kQuasiStaticIncrements);
+  EXPECT_EQ(c.solver.min_increment, c.solver.max_increment / kQuasiStaticHalvings);
+  EXPECT_EQ(c.solver.dt, 1.0);
+  EXPECT_EQ(parse_case(to_toml(c), "qs.toml"), c);  // the resolved case reads back the same
+  const Case t = parse_case("[loading]\nkind = \"traction\"\nsigma_x = 1e6\n[solver]\n"
+                            "kind = \"quasistatic\"\n",
+                            "qs.toml");
+  EXPECT_EQ(t.solver.max_increment, 1.0 / kQuasiStaticIncrements);  // of the traction factor
+  EXPECT_EQ(parse_case(to_toml(t), "qs.toml"), t);
+  EXPECT_NO_THROW(load_case(PDP_SOURCE_DIR "/cases/paper/4.1-intact-compression-coarse-qs.toml"));
+}
+
 TEST(QuasiStatic, ElasticPlateConvergesInTwoIncrements) {
   Case c = load_case(PDP_SOURCE_DIR "/cases/verification/plate-tension.toml");
-  c.solver.kind = "quasistatic";
+  c.solver.kind = SolverKind::Quasistatic;
   c.solver.tolerance = 1e-6;
   c.solver.max_increment = 0.5;  // traction factor: two increments
   c.solver.min_increment = 0.5;
@@ -82,17 +98,17 @@ TEST(QuasiStatic, ChainOfRockBondsPeaksAtTheLawsPeak) {
   c.grid.m = 1;
   c.specimen.width = c.grid.dx;
   c.specimen.height = 0.02;
-  c.material.model = "rock";
+  c.material.model = MaterialModel::Rock;
   // A sharper peak than the paper's (gamma 0.8, beta 7 put g within 0.2 % of its peak from
   // s1t to 1.2 s2t): g(s1t) is 6 % below g(s2t), 0.9 s2t 0.3 % below.
   c.material.gamma_t = 0.5;
   c.material.beta_t = 3.0;
-  c.loading.lateral = "fixed";
+  c.loading.lateral = Lateral::Fixed;
   c.solver.surface_correction = false;
   const RockEnvelope env(c.material);
   // Each layer moves up to 1.5 times the uniform stretch at the law's peak.
   c.loading.end = 1.5 * env.s2t * (c.specimen.height + c.grid.dx) / 2;
-  c.solver.kind = "quasistatic";
+  c.solver.kind = SolverKind::Quasistatic;
   c.solver.tolerance = 1e-8;
   c.solver.max_increment = c.loading.end / 5;  // stepping alone would miss the peak by 0.25 %
   c.solver.min_increment = c.solver.max_increment / 512;
