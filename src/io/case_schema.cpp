@@ -211,9 +211,9 @@ std::vector<KeyDef<Case>> make_case_keys() {
                         "loading ends at `sigma_x`, `sigma_y`; 0 for the other solvers",
                         [](C& c) -> auto& { return c.loading.end; }));
   k.push_back(choice<SolverKind, C>("solver.kind",
-                                    "adaptive dynamic relaxation (the paper's scheme), velocity Verlet, or "
-                                    "every load increment in equilibrium (README \"Quasi-static "
-                                    "solver\"; `steps` and `rate` are then unused)",
+                                    "adaptive dynamic relaxation (the paper's scheme), velocity "
+                                    "Verlet, or every load increment in equilibrium (README "
+                                    "\"Quasi-static solver\"; `steps` and `rate` are then unused)",
                                     [](C& c) -> auto& { return c.solver.kind; }));
   k.push_back(integer<C>("solver.steps", "-", 1, 1e9, "load steps",
                          [](C& c) -> auto& { return c.solver.steps; }));

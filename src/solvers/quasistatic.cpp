@@ -14,7 +14,7 @@
 namespace pdp {
 
 namespace {
-constexpr double kMaxDamping = 1.9;        // as adr.cpp: c^n < 2 (docs/model.md 6.2)
+constexpr double kMaxDamping = 1.9;        // as adr.cpp: c^n < 2 (docs/model.md §6.2)
 constexpr std::int64_t kMeshBlock = 4096;  // points per partial sum of a mesh body
 
 template <class T>

@@ -1,5 +1,6 @@
-// The quasi-static solver (docs/model.md 6.3): the load grows in increments and every increment
-// is brought to equilibrium, to a relative residual below solver.tolerance, before the next.
+// The quasi-static solver (README "Quasi-static solver"; its inner ADR: docs/model.md §6.2):
+// the load grows in increments and every increment is brought to equilibrium, to a relative
+// residual below solver.tolerance, before the next.
 //
 // Within an increment the bond history and breakage of the last converged state are frozen
 // (ForceModel::trial): the iterates are a path-independent nonlinear elastic problem, so their
@@ -15,9 +16,9 @@
 // Increments adapt: an attempt is rejected and its increment halved when it does not converge
 // within solver.max_iterations, when it would break more than solver.max_broken_share of the
 // intact bonds, or when its secant slope of the stress falls under half the last increment's
-// (a peak is near: it is approached down to solver.min_increment, not stepped over). At min_increment a
-// non-converging attempt is an error naming the keys to change; too many breaks or a fall
-// there is accepted (sudden failure). An increment grows (x2, up to solver.max_increment)
+// (a peak is near: it is approached down to solver.min_increment, not stepped over). At
+// min_increment a non-converging attempt is an error naming the keys to change; too many
+// breaks or a fall there is accepted (sudden failure). An increment grows (x2, up to solver.max_increment)
 // after one that converged without breaking bonds in under a quarter of the iterations.
 #pragma once
 
