@@ -18,6 +18,7 @@
 #include "app/version.hpp"
 #include "model/build_body.hpp"
 #include "core/errors.hpp"
+#include "core/kind_names.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
 #include "io/checkpoint_file.hpp"
@@ -132,7 +133,11 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     id.case_name = kase.name;
     id.case_hash = case_hash;
     id.started = rf::utc_now_iso8601();
-    id.time_unit = kase.solver.kind == SolverKind::Explicit ? "s" : "step";
+    // The quasi-static solver's `time` is its load level.
+    id.time_unit = kase.solver.kind == SolverKind::Explicit      ? "s"
+                   : kase.solver.kind == SolverKind::Adr         ? "step"
+                   : kase.loading.kind == LoadingKind::Displacement ? "m"
+                                                                 : "load factor";
     write_file_atomic(dir / rf::kMarker, rf::run_json(id));
     write_file_atomic(dir / rf::kCase, case_text);
     if (!geo.flaws.empty()) write_polylines_vtp(dir / rf::kFlaws, geo.flaws.outlines());
@@ -177,12 +182,18 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   std::string ended;  // why the run ended before its last step (past_failure)
   std::string diverged;
   long force_evaluations = 0;
-  while (sim->step() < last) {
+  sim->set_stop([] { return g_stop_requested.load(); });
+  while (!sim->finished()) {
     StepRecord rec;
     try {
       rec = sim->advance();
-    } catch (const std::runtime_error& e) {  // a non-finite response: Simulation::advance
+    } catch (const std::runtime_error& e) {  // non-finite, or no quasi-static convergence
       diverged = e.what();
+      break;
+    }
+    if (rec.partial) {  // stopped inside a quasi-static increment: its state is checkpointed
+      write_checkpoint();
+      stopped = true;
       break;
     }
     force_evaluations += rec.iterations;
@@ -191,11 +202,11 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     progress.update(rec);
     ended = past_failure(rec);
     const bool frame =
-        (out.every > 0 && rec.step % out.every == 0) || rec.step == last || !ended.empty();
+        (out.every > 0 && rec.step % out.every == 0) || sim->finished() || !ended.empty();
     if (frame) write_frame_of(rec);
     if (!ended.empty()) break;
     const bool due = (frame && !checkpointed) || seconds_since(last_checkpoint) > checkpoint_every_s;
-    if ((g_stop_requested || due) && rec.step < last) {
+    if ((g_stop_requested || due) && !sim->finished()) {
       write_checkpoint();
       checkpointed = true;
       last_checkpoint = clock::now();
@@ -245,6 +256,17 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["stable_dt_s"] = sim->explicit_stable_dt();
   j["dt"] = kase.solver.dt;
   j["dt_unit"] = kase.solver.kind == SolverKind::Explicit ? "s" : "pseudo step (ADR)";
+  j["solver"] = name_of(kase.solver.kind);
+  if (const QuasiStaticSolver* qs = sim->quasistatic()) {
+    // With force_evaluations (rejected attempts and commits included) the solver's cost.
+    j["tolerance"] = kase.solver.tolerance;
+    j["increments"] = qs->stats().increments;
+    j["cut_increments"] = qs->stats().cuts;
+    j["worst_residual"] = qs->stats().worst_residual;
+    j["load_level"] = qs->level();
+    j["load_level_unit"] =
+        kase.loading.kind == LoadingKind::Displacement ? "m per layer" : "traction factor";
+  }
   // response.csv's convention, stated: the peak is the extreme in the load's sense.
   j["stress_sign"] = "compression positive";
   j["load_sense"] = sim->load().sense() == Sense::Compression ? "compression" : "tension";

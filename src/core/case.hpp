@@ -19,7 +19,7 @@ enum class MaterialModel { Pmb, Rock };           // Eq. 7 or Eqs. 9-19
 enum class History { Irreversible, Elastic };     // rock law's damage memory
 enum class LoadingKind { Displacement, Traction };  // boundary layers or edge tractions
 enum class Lateral { Free, Fixed };               // layer x displacement
-enum class SolverKind { Adr, Explicit };
+enum class SolverKind { Adr, Explicit, Quasistatic };
 enum class FlawKind { Straight, Sinusoid, Polyline };
 enum class OutputField { Damage, BondDamage, StrainEnergyDensity, Displacement };
 constexpr int kOutputFields = 4;
@@ -79,8 +79,16 @@ struct LoadingSpec {
   double sigma_x = 0.0;               // Pa, traction on left/right edges, tension positive
   double sigma_y = 0.0;               // Pa, traction on top/bottom edges
   double ramp_steps = 0;              // traction ramps linearly over this many steps (0 = at once)
+  // Quasi-static solver: the final load level, the signed displacement of each layer (m,
+  // < 0 compresses) for displacement loading; traction loading ends at sigma_x/sigma_y.
+  double end = 0.0;
   bool operator==(const LoadingSpec&) const = default;
 };
+
+// Defaults of the quasi-static solver (cases/README.md says how they were chosen).
+inline constexpr double kQuasiStaticTolerance = 1e-4;
+inline constexpr int kQuasiStaticIncrements = 50;
+inline constexpr int kQuasiStaticHalvings = 256;
 
 struct SolverSpec {
   SolverKind kind = SolverKind::Adr;
@@ -88,6 +96,13 @@ struct SolverSpec {
   double dt = 1.0;  // ADR pseudo step (-) or explicit time step (s); explicit 0 = 0.8 x stable
   int iterations_per_step = 1;   // ADR iterations per load increment (upper bound with tolerance)
   double tolerance = 0.0;        // ADR: stop iterating an increment when |F|/|F_ref| < tolerance
+  // Quasi-static solver: increments of the load level (m, or of the traction factor 0..1),
+  // iterations per attempt, and the share of intact bonds one increment may break. A case
+  // file leaves tolerance and the increments at 0 to get the defaults below (io/case_toml).
+  double max_increment = 0;      // |end| (traction: 1) / kQuasiStaticIncrements
+  double min_increment = 0;      // max_increment / kQuasiStaticHalvings
+  int max_iterations = 20000;
+  double max_broken_share = 1e-3;
   bool surface_correction = true;
   bool operator==(const SolverSpec&) const = default;
 };

@@ -38,7 +38,7 @@ struct EnumNames<Lateral> {
 };
 template <>
 struct EnumNames<SolverKind> {
-  static constexpr std::array<std::string_view, 2> names{"adr", "explicit"};
+  static constexpr std::array<std::string_view, 3> names{"adr", "explicit", "quasistatic"};
 };
 template <>
 struct EnumNames<FlawKind> {

@@ -205,8 +205,15 @@ std::vector<KeyDef<Case>> make_case_keys() {
   k.push_back(number<C>("loading.ramp_steps", "steps", Range{0, 1e9},
                         "tractions grow linearly over this many steps (0: applied at once)",
                         [](C& c) -> auto& { return c.loading.ramp_steps; }));
+  k.push_back(number<C>("loading.end", "m", Range{-1, 1},
+                        "quasi-static solver (required, not 0, for displacement loading): the "
+                        "final displacement of each layer, signed (< 0 compresses); traction "
+                        "loading ends at `sigma_x`, `sigma_y`; 0 for the other solvers",
+                        [](C& c) -> auto& { return c.loading.end; }));
   k.push_back(choice<SolverKind, C>("solver.kind",
-                                    "adaptive dynamic relaxation or velocity Verlet",
+                                    "adaptive dynamic relaxation (the paper's scheme), velocity "
+                                    "Verlet, or every load increment in equilibrium (README "
+                                    "\"Quasi-static solver\"; `steps` and `rate` are then unused)",
                                     [](C& c) -> auto& { return c.solver.kind; }));
   k.push_back(integer<C>("solver.steps", "-", 1, 1e9, "load steps",
                          [](C& c) -> auto& { return c.solver.steps; }));
@@ -215,15 +222,38 @@ std::vector<KeyDef<Case>> make_case_keys() {
                 "time step; explicit 0 means 0.8 x the stable step; an explicit dt above the "
                 "stable step is refused with both numbers",
                 [](C& c) -> auto& { return c.solver.dt; }),
-      "1 (ADR), 0 (explicit)"));
+      "1 (ADR, quasistatic), 0 (explicit)"));
   k.push_back(integer<C>("solver.iterations_per_step", "-", 1, 1e6,
                          "ADR iterations per load increment (the paper: 1), an upper bound when "
                          "`tolerance` is set",
                          [](C& c) -> auto& { return c.solver.iterations_per_step; }));
-  k.push_back(number<C>("solver.tolerance", "-", Range{0, 1, false, true},
-                        "ADR: stop iterating an increment when the residual (free-DOF force norm "
-                        "over the loaded-DOF force norm) falls below it",
-                        [](C& c) -> auto& { return c.solver.tolerance; }));
+  k.push_back(with_default(
+      number<C>("solver.tolerance", "-", Range{0, 1, false, true},
+                "ADR: stop iterating an increment when the residual (free-DOF force norm over "
+                "the loaded-DOF force norm) falls below it; quasi-static: every increment is "
+                "iterated until it does",
+                [](C& c) -> auto& { return c.solver.tolerance; }),
+      "0 (ADR: fixed iterations), 1e-4 (quasistatic)"));
+  k.push_back(with_default(
+      number<C>("solver.max_increment", "m (traction: load factor)", Range{0, 1e6},
+                "quasi-static: the largest increment of the load level; increments start there, "
+                "are halved on trouble and double back after easy ones",
+                [](C& c) -> auto& { return c.solver.max_increment; }),
+      "abs(`loading.end`)/50 (traction: 1/50)"));
+  k.push_back(with_default(
+      number<C>("solver.min_increment", "m (traction: load factor)", Range{0, 1e6},
+                "quasi-static: the floor of halving; an attempt that still does not converge "
+                "there is an error naming these keys",
+                [](C& c) -> auto& { return c.solver.min_increment; }),
+      "`max_increment`/256"));
+  k.push_back(integer<C>("solver.max_iterations", "-", 1, 1e8,
+                         "quasi-static: ADR iterations of one attempt before its increment is "
+                         "halved",
+                         [](C& c) -> auto& { return c.solver.max_iterations; }));
+  k.push_back(number<C>("solver.max_broken_share", "-", Range{0, 1, true, false},
+                        "quasi-static: an attempt that would break more than this share of the "
+                        "intact bonds is halved (accepted at the floor)",
+                        [](C& c) -> auto& { return c.solver.max_broken_share; }));
   k.push_back(boolean<C>("solver.surface_correction",
                          "energy-method surface correction (docs/model.md §5)",
                          [](C& c) -> auto& { return c.solver.surface_correction; }));
@@ -347,12 +377,45 @@ std::vector<CaseRule> make_rules() {
                                    "\"mesh\" supports loading.kind = \"traction\" only: boundary "
                                    "layers are rows of the uniform grid");
                }});
-  r.push_back({"`solver.dt` > 0 for ADR (0 is the explicit solver's \"choose\")",
+  r.push_back({"`solver.dt` > 0 for ADR and quasistatic (0 is the explicit solver's \"choose\")",
                [](const Case& c) {
-                 if (c.solver.kind == SolverKind::Adr && !(c.solver.dt > 0))
+                 if (c.solver.kind != SolverKind::Explicit && !(c.solver.dt > 0))
                    throw CaseError("solver.dt", fmt::format("must be > 0 (pseudo time step) for "
-                                                            "solver.kind = \"adr\", got {:g}",
-                                                            c.solver.dt));
+                                                            "solver.kind = \"{}\", got {:g}",
+                                                            name_of(c.solver.kind), c.solver.dt));
+               }});
+  r.push_back({"`loading.end` is not 0 for `solver.kind = \"quasistatic\"` with displacement "
+               "loading, and 0 for the other solvers (they move the layers at `rate`)",
+               [](const Case& c) {
+                 const bool qs = c.solver.kind == SolverKind::Quasistatic;
+                 if (qs && c.loading.kind == LoadingKind::Displacement && c.loading.end == 0.0)
+                   throw CaseError("loading.end",
+                                   "must not be 0 for solver.kind = \"quasistatic\": it is the "
+                                   "final displacement of each layer (m, < 0 compresses)");
+                 if (!qs && c.loading.end != 0.0)
+                   throw CaseError("loading.end",
+                                   fmt::format("is the quasi-static solver's final displacement; "
+                                               "solver.kind = \"{}\" moves the layers at "
+                                               "loading.rate: remove it, got {:g}",
+                                               name_of(c.solver.kind), c.loading.end));
+               }});
+  r.push_back({"quasi-static: `solver.tolerance` > 0 and 0 < `solver.min_increment` <= "
+               "`solver.max_increment`",
+               [](const Case& c) {
+                 if (c.solver.kind != SolverKind::Quasistatic) return;
+                 const SolverSpec& v = c.solver;
+                 if (!(v.tolerance > 0))
+                   throw CaseError("solver.tolerance",
+                                   "must be > 0 for solver.kind = \"quasistatic\": every "
+                                   "increment is iterated until the residual is below it");
+                 if (!(v.max_increment > 0))
+                   throw CaseError("solver.max_increment",
+                                   fmt::format("must be > 0 for solver.kind = \"quasistatic\", "
+                                               "got {:g}", v.max_increment));
+                 if (!(v.min_increment > 0 && v.min_increment <= v.max_increment))
+                   throw CaseError("solver.min_increment",
+                                   fmt::format("must be in (0, solver.max_increment = {:g}], "
+                                               "got {:g}", v.max_increment, v.min_increment));
                }});
   r.push_back({"rock law: gamma + beta > 2 for each sign, the law's slope just past s1 at most "
                "the elastic c (e.g. gamma 0.8 with beta 1.5 is refused), and the fracture "

@@ -179,7 +179,16 @@ Case parse_root(const toml::table& root, const std::filesystem::path& file) {
   }
   // Defaults that depend on other keys.
   if (!given.count("name")) c.name = file.empty() ? "default" : file.stem().string();
-  if (!given.count("solver.dt")) c.solver.dt = c.solver.kind == SolverKind::Adr ? 1.0 : 0.0;
+  // The quasi-static solver iterates in ADR pseudo steps.
+  if (!given.count("solver.dt")) c.solver.dt = c.solver.kind == SolverKind::Explicit ? 0.0 : 1.0;
+  if (c.solver.kind == SolverKind::Quasistatic) {
+    SolverSpec& v = c.solver;
+    if (!given.count("solver.tolerance")) v.tolerance = kQuasiStaticTolerance;
+    // The load level runs in m (displacement) or as the factor 0..1 of the tractions.
+    const double span = c.loading.kind == LoadingKind::Displacement ? std::abs(c.loading.end) : 1.0;
+    if (!given.count("solver.max_increment")) v.max_increment = span / kQuasiStaticIncrements;
+    if (!given.count("solver.min_increment")) v.min_increment = v.max_increment / kQuasiStaticHalvings;
+  }
   check_case_rules(c);
   return c;
 }

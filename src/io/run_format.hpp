@@ -48,7 +48,9 @@ struct RunIdentity {
   std::string case_name;
   std::string case_hash;  // of case.toml's bytes, 16 hex digits (FNV-1a 64)
   std::string started;    // UTC, ISO 8601
-  std::string time_unit;  // of `time`: "s" (explicit dynamics) or "step" (ADR load steps)
+  // of `time`: "s" (explicit dynamics), "step" (ADR load steps), or the quasi-static load
+  // level: "m" (displacement of each layer) or "load factor" (of the tractions)
+  std::string time_unit;
 };
 std::string run_json(const RunIdentity& id);
 // Reads dir/run.json; throws naming the file when it is absent or malformed.

@@ -55,6 +55,8 @@ Simulation::Simulation(Case kase, Body body)
     explicit_.emplace(body_, *load_, case_.material.density, case_.solver.dt);
     apply_load(0);
     explicit_->start(fields_, *forces_);
+  } else if (case_.solver.kind == SolverKind::Quasistatic) {
+    qs_.emplace(case_, body_, *load_);
   } else {
     adr_.emplace(body_, *load_, case_.solver.dt);
   }
@@ -80,7 +82,21 @@ StepRecord Simulation::advance() {
   StepRecord rec;
   rec.step = n;
   double force_s = 0;
-  if (explicit_) {
+  double level_n = 0;  // the load's level after the step
+  if (qs_) {
+    IncrementResult inc;
+    if (!qs_->increment(fields_, *forces_, stop_, inc)) {
+      rec.partial = true;
+      return rec;
+    }
+    broken_ += inc.broken;
+    force_s = inc.force_s;
+    rec.time = level_n = inc.level;
+    rec.iterations = inc.evaluations;
+    rec.cuts = inc.cuts;
+    rec.residual = inc.residual;
+    rec.damping = inc.damping;
+  } else if (explicit_) {
     const IterationStats st =
         explicit_->step(fields_, *forces_, [&](Fields&) { apply_load(n); });
     broken_ += st.broken;
@@ -101,9 +117,10 @@ StepRecord Simulation::advance() {
     }
     rec.time = n;
   }
+  if (!qs_) level_n = level(n);
   // Explicit: forces at the end of the step. ADR: forces of the last iteration's evaluation.
   rec.axial_stress = load_->stress(fields_);
-  rec.axial_strain = load_->strain(fields_, level(n));
+  rec.axial_strain = load_->strain(fields_, level_n);
   rec.broken = broken_;
   // A non-finite response means the integration diverged: stop rather than write garbage.
   if (!std::isfinite(rec.axial_stress + rec.axial_strain + rec.residual + rec.damping))
@@ -130,6 +147,7 @@ void Simulation::write_checkpoint(std::ostream& out) const {
     write_vec(out, *v);
   forces_->write_history(out);
   if (adr_) adr_->write(out);
+  if (qs_) qs_->write(out);
 }
 
 void Simulation::read_checkpoint(std::istream& in) {
@@ -140,6 +158,7 @@ void Simulation::read_checkpoint(std::istream& in) {
     read_vec(in, *v);
   forces_->read_history(in);
   if (adr_) adr_->read(in);
+  if (qs_) qs_->read(in);
   if (!in) throw std::runtime_error("checkpoint is truncated or does not match this case");
 }
 

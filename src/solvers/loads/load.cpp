@@ -6,7 +6,7 @@
 namespace pdp {
 
 Sense load_sense(const LoadingSpec& l) {
-  double s = l.rate;
+  double s = l.end != 0 ? l.end : l.rate;  // end: the quasi-static solver's target
   if (l.kind == LoadingKind::Traction) s = l.sigma_y != 0 ? l.sigma_y : l.sigma_x;
   return s > 0 ? Sense::Tension : Sense::Compression;
 }

@@ -14,8 +14,8 @@ namespace pdp {
 
 // Whether a load compresses or pulls the specimen along y: where its peak stress lies.
 enum class Sense { Compression, Tension };
-// Displacement: the sign of loading.rate (0 counts as compression). Traction: the sign of
-// sigma_y, or of sigma_x when sigma_y is 0.
+// Displacement: the sign of loading.end when set (quasi-static), else of loading.rate (0
+// counts as compression). Traction: the sign of sigma_y, or of sigma_x when sigma_y is 0.
 Sense load_sense(const LoadingSpec& loading);
 
 class Load {
