@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -fno-math-errno lets g++ vectorise loops with sqrt (PERFORMANCE.md); -fno-trapping-math lets
+# -fno-math-errno lets g++ vectorise loops with sqrt (docs/choices.md §7.3); -fno-trapping-math lets
 # it turn the rock law's branches into selects (nothing here enables FP traps). IEEE results
 # and NaN checks stay, unlike -ffast-math.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fno-trapping-math")
@@ -53,7 +53,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage ImagingCore
   RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType RenderingAnnotation
   RenderingContextOpenGL2 ChartsCore ViewsContext2D FiltersCore FiltersGeneral)
-# gmsh ships no CMake config and no .pc file (STACK.md).
+# gmsh ships no CMake config and no .pc file (docs/stack.md §2).
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 add_library(gmsh::gmsh UNKNOWN IMPORTED)

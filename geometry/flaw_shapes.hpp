@@ -1,4 +1,4 @@
-// The drawn form of one flaw (MODEL.md 8): its centre curve, and the closed polygon of the
+// The drawn form of one flaw (docs/model.md §8): its centre curve, and the closed polygon of the
 // region it removes when it has a width.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Debian's VTK renders only through GLX (STACK.md), so renders need an X server. When none
+// Debian's VTK renders only through GLX (docs/stack.md §3), so renders need an X server. When none
 // is set in DISPLAY, this starts a private Xvfb that picks a free display itself
 // (-displayfd: no race with other servers) for the lifetime of the object.
 #pragma once

@@ -55,7 +55,7 @@ struct Body {
   std::vector<double> coef;            // V_j * beta * surface factor per bond, 0 = broken
   std::vector<double> family_volume;   // sum_j V_j beta over the original family (Eq. 8)
   // Outward normal of the outline edge a point lies on, the weight of the edge traction
-  // (MODEL.md 7): 0 inside; on the uniform grid +-1 per side of the cell facing outside.
+  // (docs/model.md §7): 0 inside; on the uniform grid +-1 per side of the cell facing outside.
   std::vector<double> edge_nx, edge_ny;
   std::int64_t prebroken = 0;          // directed bonds cut by flaws at the start
   // The outline's bounding box (xmin, xmax, ymin, ymax), m: the extents loads measure by.

@@ -58,9 +58,9 @@ struct MaterialSpec {
   double E = 13.94e9;         // Pa
   double nu = 1.0 / 3.0;      // -
   double density = 2449.0;    // kg/m^3
-  // PMB (MODEL.md 3.1)
+  // PMB (docs/model.md §3.1)
   double s0 = 1e-3;  // critical stretch, -
-  // Rock-like law (MODEL.md 3.2)
+  // Rock-like law (docs/model.md §3.2)
   double ft = 10e6;      // Pa, uniaxial tensile strength
   double fc = 117.4e6;   // Pa, uniaxial compressive strength (positive)
   double gamma_t = 0.8;  // s1t = gamma_t * s2t
@@ -116,7 +116,7 @@ struct OutputSpec {
   bool operator==(const OutputSpec&) const = default;
 };
 
-// One pre-existing flaw (MODEL.md 8). Coordinates from the specimen centre, metres.
+// One pre-existing flaw (docs/model.md §8). Coordinates from the specimen centre, metres.
 struct FlawSpec {
   FlawKind kind = FlawKind::Straight;
   std::array<double, 2> center = {0.0, 0.0};

@@ -1,5 +1,5 @@
 // The family of every interior point of a uniform grid is one set of integer offsets: the
-// stencil. Each entry carries the constants the force loop needs as scalars (PERFORMANCE.md).
+// stencil. Each entry carries the constants the force loop needs as scalars (docs/choices.md §7.1).
 #pragma once
 
 #include <vector>
@@ -7,7 +7,7 @@
 namespace pdp {
 
 // Partial volume factor of a neighbour at distance `len` (Eq. 28, with the band's upper limit
-// delta + r as MODEL.md 1 corrects it; r = dx/2).
+// delta + r as docs/model.md §1 corrects it; r = dx/2).
 double partial_volume_factor(double len, double delta, double dx);
 
 struct Stencil {

@@ -5,7 +5,7 @@
 namespace pdp {
 
 namespace {
-constexpr double kCalibrationStrain = 1e-3;  // MODEL.md 5
+constexpr double kCalibrationStrain = 1e-3;  // docs/model.md §5
 }
 
 std::vector<double> uniaxial_pd_energy(const Body& body, int axis, double eps) {

@@ -6,7 +6,7 @@
 
 namespace pdp {
 
-// Per-point correction factors of the energy method (MODEL.md 5, Madenci & Oterkus 2014).
+// Per-point correction factors of the energy method (docs/model.md §5, Madenci & Oterkus 2014).
 struct SurfaceFactors {
   std::vector<double> gx, gy;  // per cell; 1 for absent cells
 };

@@ -17,7 +17,7 @@ concept BondLaw = requires(const L law, double s, typename L::History& h, const 
   { law.g_over_c(s, h) } -> std::convertible_to<double>;
   // True once the bond has broken for good (checked after g_over_c updated the history).
   { law.breaks(s, ch) } -> std::convertible_to<bool>;
-  // Work done on the bond per unit bond length, divided by c (MODEL.md 4: omega = |xi| c w).
+  // Work done on the bond per unit bond length, divided by c (docs/model.md §4: omega = |xi| c w).
   { law.work_over_c(s, ch) } -> std::convertible_to<double>;
   // Bond damage alpha in [0, 1] (Eq. 18), 0 in the linear band.
   { law.damage(s, ch) } -> std::convertible_to<double>;

@@ -11,11 +11,11 @@ void require_positive(const char* key, double v) {
   if (!(v > 0.0)) throw CaseError(key, fmt::format("{} must be > 0, got {}", key, v));
 }
 
-// Shape factors of one sign. Beyond MODEL.md's 0 < gamma < 1 < beta, the parabola through
+// Shape factors of one sign. Beyond docs/model.md's 0 < gamma < 1 < beta, the parabola through
 // (s1, c s1) and (s_f, 0) with its vertex at s2 is a peak only when gamma + beta > 2 (below
 // that its vertex is a minimum with g < 0, at 2 it does not exist), and its slope at s1,
 // 2 gamma (1 - gamma) / ((beta - gamma) (gamma + beta - 2)) in units of c, must not exceed c:
-// the stable time step and the ADR density assume no tangent above c (MODEL.md 3.2).
+// the stable time step and the ADR density assume no tangent above c (docs/model.md §3.2).
 void require_shape(const char* sign, double gamma, double beta) {
   const std::string g = fmt::format("material.gamma_{}", sign);
   const std::string b = fmt::format("material.beta_{}", sign);
@@ -69,7 +69,7 @@ RockEnvelope::RockEnvelope(const MaterialSpec& m) {
   Ep = -2.0 * kt * s2t;
   F = kt * st * (2.0 * s2t - st);
 
-  // MODEL.md 4: w = s1^2/2 + integral from s1 to s of the parabola.
+  // docs/model.md §4: w = s1^2/2 + integral from s1 to s of the parabola.
   A3 = A / 3.0;
   B2 = B / 2.0;
   Kc = 0.5 * s1c * s1c - ((A3 * s1c + B2) * s1c + C) * s1c;

@@ -1,4 +1,4 @@
-// The rock-like bond law of the paper (Eqs. 12-19, 23), as corrected in MODEL.md 3.2 and 4.
+// The rock-like bond law of the paper (Eqs. 12-19, 23), as corrected in docs/model.md §3.2 and 4.
 // Everything is in units of c (g/c, w/c), so a law never needs the micromodulus.
 //
 // The force loop inlines these functions for every bond of every step, so they must stay
@@ -29,7 +29,7 @@ struct RockEnvelope {
   double A, B, C;       // compression parabola g/c = A s^2 + B s + C (Eq. 12)
   double D, Ep, F;      // tension parabola g/c = D s^2 + E' s + F (Eq. 13); Ep is E'
   // Antiderivative constants: w/c = ((A/3 s + B/2) s + C) s + Kc on the compression parabola,
-  // Kc chosen so w is continuous at s1c (MODEL.md 4); likewise Kt for tension.
+  // Kc chosen so w is continuous at s1c (docs/model.md §4); likewise Kt for tension.
   double A3, B2, Kc;
   double D3, Ep2, Kt;
 
@@ -67,7 +67,7 @@ struct RockEnvelope {
   // Eq. 18: bond damage on the envelope, 0 in the linear band, 1 past st and sc.
   double alpha(double s) const { return 1.0 - secant(s); }
 
-  // MODEL.md 4 (corrected Eq. 23): w/c = integral of g/c from 0 to s along the envelope,
+  // docs/model.md §4 (corrected Eq. 23): w/c = integral of g/c from 0 to s along the envelope,
   // constant past st and sc (the bond's fracture work); 0 when `broken` (holds no energy).
   double work_over_c(double s, bool broken = false) const {
     const double x = std::min(std::max(s, sc), st);
@@ -80,7 +80,7 @@ struct RockEnvelope {
   }
 
   // Work dissipated by a bond loaded to s_h and unloaded along its secant to zero: the envelope
-  // work less the recoverable triangle (MODEL.md 4); 0 in the linear band and when `broken`.
+  // work less the recoverable triangle (docs/model.md §4); 0 in the linear band and when `broken`.
   double dissipated_over_c(double sh, bool broken = false) const {
     return work_over_c(sh, broken) - 0.5 * secant(sh, broken) * sh * sh;
   }
@@ -98,7 +98,7 @@ struct RockElasticLaw {
 
   double g_over_c(double s, History&) const { return env.g_over_c(s); }  // Eq. 19
   bool breaks(double s, const History&) const { return env.beyond(s); }
-  // A broken bond holds no energy (MODEL.md 4).
+  // A broken bond holds no energy (docs/model.md §4).
   double work_over_c(double s, const History&) const {
     return env.work_over_c(s, env.beyond(s));
   }
@@ -106,7 +106,7 @@ struct RockElasticLaw {
 };
 static_assert(BondLaw<RockElasticLaw>);
 
-// The default (MODEL.md 3.2 "irreversible"): each sign keeps its own extreme stretch; inside its
+// The default (docs/model.md §3.2 "irreversible"): each sign keeps its own extreme stretch; inside its
 // envelope a bond unloads and reloads along the secant through that extreme, so damage never
 // heals, and tensile damage does not soften compression nor the reverse.
 struct RockIrreversibleLaw {
@@ -142,9 +142,9 @@ struct RockIrreversibleLaw {
     return broken(s_max_of(s, h), s_min_of(s, h));
   }
   // Work done on the bond: what both signs dissipated plus what the current secant stores,
-  // 1/2 s^2 (1 - alpha(s_h)). With one sign loaded this is MODEL.md 4's
+  // 1/2 s^2 (1 - alpha(s_h)). With one sign loaded this is docs/model.md §4's
   // w(s_h) - 1/2 g(s_h) s_h (1 - (s/s_h)^2); summing both signs keeps it continuous at s = 0.
-  // A broken bond holds none (MODEL.md 4).
+  // A broken bond holds none (docs/model.md §4).
   double work_over_c(double s, const History& h) const {
     const double smax = s_max_of(s, h), smin = s_min_of(s, h);
     const bool gone = broken(smax, smin);

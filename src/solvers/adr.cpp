@@ -10,7 +10,7 @@
 namespace pdp {
 
 namespace {
-// The damping coefficient must stay below 2 (MODEL.md 6.2); a value at or above it means the
+// The damping coefficient must stay below 2 (docs/model.md §6.2); a value at or above it means the
 // Rayleigh quotient is dominated by noise, so it is held just under the limit.
 constexpr double kMaxDamping = 1.9;
 // Points per partial sum of a mesh body (a uniform grid sums per lattice row).

@@ -1,6 +1,6 @@
 // The generic force loops: internal force density of every point (Eq. 27's sum), for any
 // bond law (materials/bond_law.hpp), inlined at compile time; the per-bond physics is
-// bond_force(), shared by both topologies. Uniform grid: loop order follows PERFORMANCE.md,
+// bond_force(), shared by both topologies. Uniform grid: loop order follows docs/choices.md §7.1,
 // rows in parallel, stencil entry outside, points of the row inside, so that neighbour loads
 // are contiguous, entry constants are scalars and the inner loop vectorises. Mesh: points in
 // parallel, each walking its CSR bonds. Each point sums its own bonds in a fixed order (full
@@ -17,7 +17,7 @@
 
 namespace pdp {
 
-// Stretch without cancellation (PERFORMANCE.md): (|xi+eta| - |xi|)/|xi| (Eq. 4) rewritten as
+// Stretch without cancellation (docs/choices.md §7.2): (|xi+eta| - |xi|)/|xi| (Eq. 4) rewritten as
 // (2 xi.eta + eta.eta) / (|xi| (|xi+eta| + |xi|)).
 inline double bond_stretch(double xix, double xiy, double len, double etax, double etay,
                            double r) {

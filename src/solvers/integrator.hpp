@@ -41,7 +41,7 @@ class ExplicitIntegrator {
   double inv_rho_, dt_;
 };
 
-// Adaptive dynamic relaxation (Eqs. 29-33, Kilic & Madenci 2010), MODEL.md 6.2. The state
+// Adaptive dynamic relaxation (Eqs. 29-33, Kilic & Madenci 2010), docs/model.md §6.2. The state
 // (velocity, previous force, damping) carries over across load increments.
 class AdrIntegrator {
  public:

@@ -1,5 +1,5 @@
 // Point fields computed from the bonds only on steps that write them: damage (Eq. 8), mean
-// bond damage (Eq. 18 averaged) and strain energy density (Eq. 3, MODEL.md 4).
+// bond damage (Eq. 18 averaged) and strain energy density (Eq. 3, docs/model.md §4).
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Micromodulus calibration and the surface correction (MODEL.md 2, 5).
+// Micromodulus calibration and the surface correction (docs/model.md §2, 5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,7 +61,7 @@ TEST(SurfaceCorrection, InteriorPointReproducesClassicalUniaxialEnergy) {
       const double w = uniaxial_pd_energy(b, axis, eps)[centre(b)];
       EXPECT_NEAR(w / classical, 1.0, 1e-12) << "m = " << m << " axis " << axis;
     }
-    // The interior factor also absorbs the partial-volume quadrature error (MODEL.md 5).
+    // The interior factor also absorbs the partial-volume quadrature error (docs/model.md §5).
     const Body raw = body_of(plate(m, false));
     const double g = classical / uniaxial_pd_energy(raw, 0, eps)[centre(raw)];
     EXPECT_NEAR(g, m == 3 ? 0.968 : 0.984, 0.002) << "m = " << m;
@@ -94,7 +94,7 @@ TEST(SurfaceCorrection, EdgePointsComeMuchCloserToClassicalEnergy) {
               "%.3f -> %.3f with the correction\n", mean_raw, mean_corrected, worst_raw,
               worst_corrected);
   EXPECT_GT(mean_raw, 0.3);  // an edge point misses a large part of its family
-  // The pair-averaged factors (MODEL.md 5) cannot be exact where neighbours differ, worst at
+  // The pair-averaged factors (docs/model.md §5) cannot be exact where neighbours differ, worst at
   // corners, but the mean error along the edges falls to about a third.
   EXPECT_LT(mean_corrected, 0.4 * mean_raw);
   EXPECT_LT(worst_corrected, 0.5 * worst_raw);

@@ -68,7 +68,7 @@ TEST(IntactCompression, CoarseCaseHasPrePeakPeakAndPostPeak) {
 
   // Pre-peak: the secant slope between 10 % and 50 % of the peak stress is the specimen's
   // modulus E within 10 % (one ADR iteration per step lags, so the very first steps are not
-  // used: MODEL.md 6.2).
+  // used: docs/model.md §6.2).
   auto at_stress = [&](double fraction) {
     for (const auto& r : rows)
       if (r.axial_stress * 1e-6 >= fraction * peak.stress_MPa) return r;

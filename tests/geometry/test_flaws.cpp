@@ -1,4 +1,4 @@
-// Flaw shapes and validation against analytic values (MODEL.md 8, Eq. 36).
+// Flaw shapes and validation against analytic values (docs/model.md §8, Eq. 36).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// The loading envelope of the rock-like law (MODEL.md 3.2 and 4) against its defining
-// properties: the parabolas of Eqs. 10-13, the damage of Eq. 18 and the work of MODEL.md 4.
+// The loading envelope of the rock-like law (docs/model.md §3.2 and 4) against its defining
+// properties: the parabolas of Eqs. 10-13, the damage of Eq. 18 and the work of docs/model.md §4.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(Params, RockEnvelopeTest,
                          ::testing::Values(test::kPaper41, test::kPaper43, test::kAsymmetric),
                          ::testing::PrintToStringParamName());
 
-// MODEL.md 3.2's check for gamma = 0.8, beta = 7: peak g(s2) ~ 0.80 c s2, slope past s1 ~
+// docs/model.md §3.2's check for gamma = 0.8, beta = 7: peak g(s2) ~ 0.80 c s2, slope past s1 ~
 // 0.009 c. In units of s2 the parabola through (gamma, gamma), (beta, 0) with vertex 1 has
 // peak gamma (beta-1)^2 / ((beta-gamma)(gamma+beta-2)) and slope at gamma
 // 2 gamma (1-gamma) / ((beta-gamma)(gamma+beta-2)).

@@ -1,4 +1,4 @@
-// The two rock bond laws (MODEL.md 3.2): the literal elastic reading and the irreversible
+// The two rock bond laws (docs/model.md §3.2): the literal elastic reading and the irreversible
 // default with separate tensile and compressive envelopes, driven one bond at a time.
 #include <gtest/gtest.h>
 
@@ -135,7 +135,7 @@ TEST_P(RockLawTest, BondsPastTheFractureStretchesBreak) {
 }
 
 // A bond unloaded inside its envelope has done the envelope work to s_h less the recoverable
-// triangle (MODEL.md 4), which is also the integral of g along the path it took.
+// triangle (docs/model.md §4), which is also the integral of g along the path it took.
 TEST_P(RockLawTest, UnloadedBondWorkIsEnvelopeWorkLessTheRecoverableTriangle) {
   for (const double sa : {sa_t(), sa_c()}) {
     RockIrreversibleLaw::History h;

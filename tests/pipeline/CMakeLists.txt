@@ -1,4 +1,4 @@
-# tests of the visual pipeline. Renders need an X server (Debian's VTK is GLX-only, STACK.md), so
+# tests of the visual pipeline. Renders need an X server (Debian's VTK is GLX-only, docs/stack.md §3), so
 # the render tests run whole under a private Xvfb (with_xvfb.sh: like `xvfb-run -a`, without its
 # race for a display number with other Xvfb users); gtest_discover_tests could not list them.
 add_library(pdp_synthetic_run STATIC synthetic_run.cpp)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs a command under a private Xvfb (Debian's VTK renders only through GLX, STACK.md).
+# Runs a command under a private Xvfb (Debian's VTK renders only through GLX, docs/stack.md §3).
 # Unlike `xvfb-run -a`, whose free-display guess races with every other Xvfb started on the
 # machine at the same moment (seen: a render test connected to another user's :99 and aborted
 # when that server went away), Xvfb -displayfd picks a free display itself, atomically.
