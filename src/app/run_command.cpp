@@ -56,7 +56,7 @@ std::string file_text(const fs::path& file) {
 }
 
 CheckpointHeader checkpoint_header(const Simulation& sim, const std::string& case_hash) {
-  return {rf::pdpipe_version(), case_hash, sim.body().n(), std::int64_t(sim.body().coef.size()),
+  return {pdpipe_version(), case_hash, sim.body().n(), std::int64_t(sim.body().coef.size()),
           sim.step()};
 }
 
@@ -129,7 +129,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     fs::create_directories(dir / rf::kFrames);
     // The marker first: from here on --force may replace the folder, and only from here on.
     rf::RunIdentity id;
-    id.pdpipe_version = rf::pdpipe_version();
+    id.pdpipe_version = pdpipe_version();
     id.case_name = kase.name;
     id.case_hash = case_hash;
     id.started = rf::utc_now_iso8601();

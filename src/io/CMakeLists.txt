@@ -12,4 +12,3 @@ target_link_libraries(pdp_io PUBLIC pdp_run_format pdp_case_io pdp_solvers pdp_g
 add_library(pdp_run_format STATIC run_format.cpp atomic_file.cpp)
 target_link_libraries(pdp_run_format PUBLIC pdp_base PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::IOXML ZLIB::ZLIB)
-target_compile_definitions(pdp_run_format PRIVATE PDP_VERSION="${PROJECT_VERSION}")

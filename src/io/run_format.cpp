@@ -18,8 +18,6 @@ namespace pdp::run_format {
 
 namespace fs = std::filesystem;
 
-const char* pdpipe_version() { return PDP_VERSION; }
-
 std::string frame_name(int step) { return fmt::format("{}/frame_{:06d}.vtu", kFrames, step); }
 
 int frame_step(std::string_view file) {

@@ -35,8 +35,6 @@ inline constexpr std::array<const char*, 8> kResponseColumns = {
     "step", "time", "axial_strain", "axial_stress_MPa", "broken_bonds", "damping", "residual",
     "iterations"};
 
-const char* pdpipe_version();
-
 std::string frame_name(int step);  // "frames/frame_NNNNNN.vtu"
 // The step of a frame_name, or -1 when `file` is not one.
 int frame_step(std::string_view file);
