@@ -4,6 +4,9 @@
 # case loader. Prints the time of each stage at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache (when installed) hits across clones in other folders: paths relative to the clone,
+# and the working directory left out of the hash (the sanitizer build has debug info).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 times=()
 stage() {  # NAME COMMAND...: runs it, notes its wall time
   local name=$1 t0=$SECONDS
