@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "model/build_body.hpp"
+#include "core/kind_names.hpp"
 #include "materials/pmb.hpp"
 #include "materials/rock.hpp"
-#include "core/kind_names.hpp"
+#include "model/build_body.hpp"
 #include "solvers/force_loop.hpp"
 #include "solvers/run.hpp"
 

@@ -85,9 +85,12 @@ Point2 sinusoid_point(const FlawSpec& f, double xp, int face) {
 
 FlawShape make_flaw_shape(const FlawSpec& spec, const std::string& key_prefix) {
   switch (spec.kind) {
-    case FlawKind::Straight: return straight(spec);
-    case FlawKind::Sinusoid: return sinusoid(spec);
-    case FlawKind::Polyline: break;
+    case FlawKind::Straight:
+      return straight(spec);
+    case FlawKind::Sinusoid:
+      return sinusoid(spec);
+    case FlawKind::Polyline:
+      break;
   }
   return polyline(spec, key_prefix);
 }

@@ -78,7 +78,8 @@ bool inside_region(const FlawShape& s, const Point2& p) {
 }
 
 std::string describe(std::size_t i, const FlawSpec& f) {
-  if (f.kind == FlawKind::Polyline) return fmt::format("flaw {} (polyline of {} points)", i, f.points.size());
+  if (f.kind == FlawKind::Polyline)
+    return fmt::format("flaw {} (polyline of {} points)", i, f.points.size());
   return fmt::format("flaw {} ({}, centre ({:g}, {:g}) m, length {:g} m, angle {:g} deg)", i,
                      name_of(f.kind), f.center[0], f.center[1], f.length, f.angle_deg);
 }

@@ -107,7 +107,8 @@ MeshPoints mesh_with_gmsh(const Specimen& specimen, const Flaws& flaws,
     gmsh::model::mesh::setRecombine(2, surface);
   } else {
     // Frontal-Delaunay (6) then recombination into quads: about one point per dx^2, like the
-    // uniform grid. Algorithm 8 (Frontal-Delaunay for quads) segfaults in gmsh 4.8 (docs/stack.md §6).
+    // uniform grid. Algorithm 8 (Frontal-Delaunay for quads) segfaults in gmsh 4.8 (docs/stack.md
+    // §6).
     gmsh::option::setNumber("Mesh.Algorithm", 6);
     gmsh::option::setNumber("Mesh.RecombineAll", 1);
   }

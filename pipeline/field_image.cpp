@@ -96,12 +96,14 @@ std::vector<std::vector<Polygon>> tile_polygons(vtkUnstructuredGrid* frame, doub
       if (ids->GetNumberOfIds() != 3) continue;
       const vtkIdType v[3] = {ids->GetId(0), ids->GetId(1), ids->GetId(2)};
       std::array<double, 2> q[3] = {point(v[0]), point(v[1]), point(v[2])};
-      const std::array<double, 2> g{(q[0][0] + q[1][0] + q[2][0]) / 3, (q[0][1] + q[1][1] + q[2][1]) / 3};
+      const std::array<double, 2> g{(q[0][0] + q[1][0] + q[2][0]) / 3,
+                                    (q[0][1] + q[1][1] + q[2][1]) / 3};
       auto mid = [&](int a, int b) {
         return std::array<double, 2>{0.5 * (q[a][0] + q[b][0]), 0.5 * (q[a][1] + q[b][1])};
       };
       for (int k = 0; k < 3; ++k)
-        tiles[static_cast<size_t>(v[k])].push_back({q[k], mid(k, (k + 1) % 3), g, mid(k, (k + 2) % 3)});
+        tiles[static_cast<size_t>(v[k])].push_back(
+            {q[k], mid(k, (k + 1) % 3), g, mid(k, (k + 2) % 3)});
     }
   }
   for (vtkIdType i = 0; i < n; ++i) {
@@ -116,7 +118,8 @@ std::vector<std::vector<Polygon>> tile_polygons(vtkUnstructuredGrid* frame, doub
 
 Tiles build_tiles(const FieldImage& image) {
   vtkUnstructuredGrid* frame = image.frame;
-  const std::vector<std::vector<Polygon>> polygons = tile_polygons(frame, field_number(frame, "dx"));
+  const std::vector<std::vector<Polygon>> polygons =
+      tile_polygons(frame, field_number(frame, "dx"));
   vtkDataArray* region = frame->GetPointData()->GetArray("region");
   vtkDataArray* disp = nullptr;
   if (image.displacement_factor != 0.0) {
@@ -148,8 +151,8 @@ Tiles build_tiles(const FieldImage& image) {
         const double x = p[0] + shift[0] + image.square_scale * (v[0] - p[0]);
         const double y = p[1] + shift[1] + image.square_scale * (v[1] - p[1]);
         corner.push_back(pts->InsertNextPoint(x, y, 0.0));
-        tl.bounds = {std::min(tl.bounds[0], x), std::max(tl.bounds[1], x), std::min(tl.bounds[2], y),
-                     std::max(tl.bounds[3], y)};
+        tl.bounds = {std::min(tl.bounds[0], x), std::max(tl.bounds[1], x),
+                     std::min(tl.bounds[2], y), std::max(tl.bounds[3], y)};
       }
       (in_specimen ? spec_cells.Get() : layer_cells.Get())
           ->InsertNextCell(static_cast<vtkIdType>(corner.size()), corner.data());

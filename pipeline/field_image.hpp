@@ -23,8 +23,8 @@ struct FieldImage {
   std::string bar_title;            // above the colour bar; may hold '\n'
   std::string title;                // two lines: the case, then what is shown
   vtkPolyData* flaws = nullptr;     // optional outlines (m)
-  double displacement_factor = 0.0; // tiles drawn at x + factor * displacement
-  double square_scale = 1.0;        // tiles scaled about their point by this
+  double displacement_factor = 0.0;  // tiles drawn at x + factor * displacement
+  double square_scale = 1.0;         // tiles scaled about their point by this
 };
 
 // Writes the figure, `width` pixels wide; the height follows the specimen's aspect.

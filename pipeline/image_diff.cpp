@@ -16,7 +16,8 @@ double image_difference(const std::filesystem::path& a, const std::filesystem::p
   ia->GetDimensions(da);
   ib->GetDimensions(db);
   const auto size = [](const int* d) { return std::to_string(d[0]) + "x" + std::to_string(d[1]); };
-  // vtkImageDifference reports a huge error for mismatched sizes instead of failing (docs/stack.md §3).
+  // vtkImageDifference reports a huge error for mismatched sizes instead of failing (docs/stack.md
+  // §3).
   if (da[0] != db[0] || da[1] != db[1])
     throw std::runtime_error("image sizes differ: " + a.string() + " is " + size(da) + ", " +
                              b.string() + " is " + size(db));

@@ -42,24 +42,34 @@ void style_axis(vtkAxis* axis, const char* title, int font) {
 // A decade or more around [lo, hi], so every marker sits inside the frame.
 void log_range(vtkAxis* axis, double lo, double hi) {
   axis->SetBehavior(vtkAxis::FIXED);
-  axis->SetRange(std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi) + 1e-9)));
+  axis->SetRange(std::pow(10.0, std::floor(std::log10(lo))),
+                 std::pow(10.0, std::ceil(std::log10(hi) + 1e-9)));
 }
 
 // Tableau 10: markers told apart by colour as well as shape.
-constexpr std::array<std::array<unsigned char, 3>, 10> kColours{{{31, 119, 180}, {255, 127, 14},
-    {44, 160, 44}, {214, 39, 40}, {148, 103, 189}, {140, 86, 75}, {227, 119, 194},
-    {127, 127, 127}, {188, 189, 34}, {23, 190, 207}}};
+constexpr std::array<std::array<unsigned char, 3>, 10> kColours{{{31, 119, 180},
+                                                                 {255, 127, 14},
+                                                                 {44, 160, 44},
+                                                                 {214, 39, 40},
+                                                                 {148, 103, 189},
+                                                                 {140, 86, 75},
+                                                                 {227, 119, 194},
+                                                                 {127, 127, 127},
+                                                                 {188, 189, 34},
+                                                                 {23, 190, 207}}};
 constexpr std::array<int, 4> kMarkers{vtkPlotPoints::CIRCLE, vtkPlotPoints::SQUARE,
                                       vtkPlotPoints::DIAMOND, vtkPlotPoints::CROSS};
 
 }  // namespace
 
 void write_pareto_chart(const std::vector<ParetoPoint>& points, const std::string& title,
-                        const std::string& error_title, int width, const std::filesystem::path& png) {
+                        const std::string& error_title, int width,
+                        const std::filesystem::path& png) {
   std::vector<ParetoPoint> shown;
   for (const auto& p : points)
     if (p.error > 0 && p.wall_s > 0 && std::isfinite(p.error)) shown.push_back(p);
-  if (shown.empty()) throw std::runtime_error("no setting with an error > 0 to plot in " + png.string());
+  if (shown.empty())
+    throw std::runtime_error("no setting with an error > 0 to plot in " + png.string());
 
   const int height = width * 7 / 10;
   const int font = std::max(9, width * 24 / 1000);

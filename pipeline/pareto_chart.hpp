@@ -16,6 +16,7 @@ struct ParetoPoint {
 // Points with an error or time not > 0 (the reference itself) cannot sit on log axes and are
 // left out; throws when none is left.
 void write_pareto_chart(const std::vector<ParetoPoint>& points, const std::string& title,
-                        const std::string& error_title, int width, const std::filesystem::path& png);
+                        const std::string& error_title, int width,
+                        const std::filesystem::path& png);
 
 }  // namespace pdp::pipeline

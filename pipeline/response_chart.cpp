@@ -195,14 +195,16 @@ void write_response_chart(const std::filesystem::path& rundir, const std::string
     if (axes.x_column == "axial_strain")
       std::snprintf(label, sizeof label, "peak %.3g MPa at strain %.3g", y[peak], x[peak]);
     else
-      std::snprintf(label, sizeof label, "peak %.3g MPa at %s %.4g", y[peak], axes.x_column.c_str(), x[peak]);
+      std::snprintf(label, sizeof label, "peak %.3g MPa at %s %.4g", y[peak], axes.x_column.c_str(),
+                    x[peak]);
     marker->SetLabel(label);
     chart->AddPlot(marker);
     // The legend sits in the headroom beyond the peak, at the end of the strain axis away from
     // the origin: top right in compression, bottom left in tension, where the curve is not.
     vtkChartLegend* legend = chart->GetLegend();
     legend->SetVerticalAlignment(mostly_negative(y) ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
-    legend->SetHorizontalAlignment(mostly_negative(x) ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
+    legend->SetHorizontalAlignment(mostly_negative(x) ? vtkChartLegend::LEFT
+                                                      : vtkChartLegend::RIGHT);
   }
   chart->SetShowLegend(stress);  // one curve needs no legend: the axis titles name it
   chart->GetLegend()->GetLabelProperties()->SetFontSize(font);

@@ -36,7 +36,8 @@ void add_string(vtkFieldData* fd, const char* name, const std::string& value) {
 std::vector<FrameEntry> read_series(const fs::path& rundir) {
   std::vector<FrameEntry> frames;
   for (const auto& e : rf::read_series(rundir)) frames.push_back({e.time, rundir / e.file});
-  if (frames.empty()) throw std::runtime_error("no frames listed in " + (rundir / rf::kSeries).string());
+  if (frames.empty())
+    throw std::runtime_error("no frames listed in " + (rundir / rf::kSeries).string());
   std::stable_sort(frames.begin(), frames.end(),
                    [](const FrameEntry& a, const FrameEntry& b) { return a.timestep < b.timestep; });
   return frames;

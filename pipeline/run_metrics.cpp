@@ -20,7 +20,8 @@ analysis::Input read_metrics_input(const std::filesystem::path& rundir, double h
   for (std::size_t k = 0; k < series.size(); ++k) {
     vtkSmartPointer<vtkUnstructuredGrid> frame = read_frame(series[k].file);
     vtkDataArray* damage = frame->GetPointData()->GetArray("damage");
-    if (!damage) throw std::runtime_error("frame lacks the damage field: " + series[k].file.string());
+    if (!damage)
+      throw std::runtime_error("frame lacks the damage field: " + series[k].file.string());
     const vtkIdType n = frame->GetNumberOfPoints();
     if (k == 0) {
       if (field_number(frame, "step") != 0)
@@ -34,7 +35,8 @@ analysis::Input read_metrics_input(const std::filesystem::path& rundir, double h
         if (region) in.region.push_back(int(region->GetComponent(i, 0)));
       }
     } else if (std::size_t(n) != in.x.size()) {
-      throw std::runtime_error("frame has another point count than step 0: " + series[k].file.string());
+      throw std::runtime_error("frame has another point count than step 0: " +
+                               series[k].file.string());
     }
     analysis::FrameDamage f;
     f.step = int(field_number(frame, "step"));

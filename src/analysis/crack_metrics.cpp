@@ -62,7 +62,8 @@ double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
 double outline_distance(const Vec2& p, const std::vector<Vec2>& line) {
   if (line.size() == 1) return (p - line[0]).norm();
   double d = INFINITY;
-  for (std::size_t k = 1; k < line.size(); ++k) d = std::min(d, segment_distance(p, line[k - 1], line[k]));
+  for (std::size_t k = 1; k < line.size(); ++k)
+    d = std::min(d, segment_distance(p, line[k - 1], line[k]));
   return d;
 }
 
@@ -128,7 +129,8 @@ Place place_of(const Vec2& p, const Input& in, const Rules& r) {
 std::vector<char> eligible_points(const Input& in, const Rules& r) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t i = 0; i < in.x.size(); ++i)
-    if (in.region.empty() || in.region[i] == 1) lo = std::min(lo, in.x[i].y()), hi = std::max(hi, in.x[i].y());
+    if (in.region.empty() || in.region[i] == 1)
+      lo = std::min(lo, in.x[i].y()), hi = std::max(hi, in.x[i].y());
   const bool layers = std::any_of(in.region.begin(), in.region.end(), [](int g) { return g != 1; });
   const double margin = layers ? r.layer_margin * in.horizon : 0.0;
   std::vector<char> ok(in.x.size());
@@ -146,7 +148,8 @@ std::vector<char> cracked_points(const Input& in, const Rules& r, const std::vec
   for (std::size_t i = 0; i < in.x.size(); ++i) {
     if (!ok[i] || damage[i] - ref[i] < r.threshold) continue;
     bool core = false;
-    for (const Flaw& f : in.flaws) core |= outline_distance(in.x[i], f.outline) < r.flaw_core * in.dx;
+    for (const Flaw& f : in.flaws)
+      core |= outline_distance(in.x[i], f.outline) < r.flaw_core * in.dx;
     c[i] = !core;
   }
   return c;
@@ -260,15 +263,19 @@ std::vector<Crack> cracks_of(const Input& in, const Rules& r, const PointGrid& g
         break;
       }
     const Vec2 d = end - c.polyline.front();
-    c.direction_deg = origin.site == Site::Body ? line_angle(axis.dir) : std::atan2(d.y(), d.x()) * kDeg;
+    c.direction_deg =
+        origin.site == Site::Body ? line_angle(axis.dir) : std::atan2(d.y(), d.x()) * kDeg;
     double turn = 0;
     for (std::size_t k = 2; k < c.polyline.size(); ++k)
-      turn += angle_between(c.polyline[k - 1] - c.polyline[k - 2], c.polyline[k] - c.polyline[k - 1]) / kDeg;
+      turn +=
+          angle_between(c.polyline[k - 1] - c.polyline[k - 2], c.polyline[k] - c.polyline[k - 1]) /
+          kDeg;
     c.mean_curvature = c.length > 0 ? turn / c.length : 0.0;
     c.type = classify(c, in, r, axis);
     out.push_back(std::move(c));
   }
-  std::stable_sort(out.begin(), out.end(), [](const Crack& a, const Crack& b) { return a.length > b.length; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Crack& a, const Crack& b) { return a.length > b.length; });
   return out;
 }
 
@@ -284,7 +291,9 @@ std::vector<double> band_angles(const Input& in, const Rules& r, const std::vect
   for (int i = 0; i < int(in.x.size()); ++i) {
     if (!cracked[i]) continue;
     std::vector<Vec2> near;
-    wide.within(in.x[i], rad, [&](int j) { if (cracked[j]) near.push_back(in.x[j]); });
+    wide.within(in.x[i], rad, [&](int j) {
+      if (cracked[j]) near.push_back(in.x[j]);
+    });
     if (near.size() < 5) continue;
     const Axis a = principal_axis(near);
     if (a.major < 9.0 * a.minor) continue;  // not line-like (a crossing, a blob)
@@ -297,7 +306,10 @@ std::vector<double> band_angles(const Input& in, const Rules& r, const std::vect
   std::vector<double> smooth(180, 0.0);
   for (int b = 0; b < 180; ++b)
     for (int k = -5; k <= 5; ++k) smooth[b] += hist[(b + k + 180) % 180];
-  const auto circ = [](int a, int b) { const int d = std::abs(a - b) % 180; return std::min(d, 180 - d); };
+  const auto circ = [](int a, int b) {
+    const int d = std::abs(a - b) % 180;
+    return std::min(d, 180 - d);
+  };
   const int p1 = int(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
   if (smooth[p1] <= 0) return {};
   int p2 = -1;
@@ -306,7 +318,8 @@ std::vector<double> band_angles(const Input& in, const Rules& r, const std::vect
   // The weighted mean angle of the peak's window, for sub-degree resolution.
   const auto refine = [&](int p) {
     double s = 0, w = 0;
-    for (int k = -5; k <= 5; ++k) s += hist[(p + k + 180) % 180] * (p + k), w += hist[(p + k + 180) % 180];
+    for (int k = -5; k <= 5; ++k)
+      s += hist[(p + k + 180) % 180] * (p + k), w += hist[(p + k + 180) % 180];
     double a = s / w;
     return a < 0 ? a + 180 : a >= 180 ? a - 180 : a;
   };
@@ -338,21 +351,30 @@ Flaw make_flaw(std::vector<Vec2> outline) {
 
 const char* to_string(Site s) {
   switch (s) {
-    case Site::Tip: return "tip";
-    case Site::Flaw: return "flaw";
-    case Site::Body: return "body";
+    case Site::Tip:
+      return "tip";
+    case Site::Flaw:
+      return "flaw";
+    case Site::Body:
+      return "body";
   }
   return "body";
 }
 
 const char* to_string(CrackType t) {
   switch (t) {
-    case CrackType::None: return "none";
-    case CrackType::Wing: return "wing";
-    case CrackType::AntiWing: return "anti_wing";
-    case CrackType::CoplanarSecondary: return "coplanar_secondary";
-    case CrackType::ObliqueSecondary: return "oblique_secondary";
-    case CrackType::ShearBand: return "shear_band";
+    case CrackType::None:
+      return "none";
+    case CrackType::Wing:
+      return "wing";
+    case CrackType::AntiWing:
+      return "anti_wing";
+    case CrackType::CoplanarSecondary:
+      return "coplanar_secondary";
+    case CrackType::ObliqueSecondary:
+      return "oblique_secondary";
+    case CrackType::ShearBand:
+      return "shear_band";
   }
   return "none";
 }
@@ -360,7 +382,8 @@ const char* to_string(CrackType t) {
 Metrics compute_metrics(const Input& in, const Rules& r) {
   if (in.frames.empty()) throw std::invalid_argument("crack metrics need at least one frame");
   for (const FrameDamage& f : in.frames)
-    if (f.damage.size() != in.x.size()) throw std::invalid_argument("a frame's damage does not match the points");
+    if (f.damage.size() != in.x.size())
+      throw std::invalid_argument("a frame's damage does not match the points");
   Metrics m;
   m.rules = r;
   m.first_break_step = in.first_break_step;
@@ -381,11 +404,13 @@ Metrics compute_metrics(const Input& in, const Rules& r) {
     const FrameDamage& f = in.frames[k];
     int best = -1;
     for (int i = 0; i < int(in.x.size()); ++i)
-      if (ok[i] && f.damage[i] > ref[i] + 1e-12 && (best < 0 || f.damage[i] - ref[i] > f.damage[best] - ref[best]))
+      if (ok[i] && f.damage[i] > ref[i] + 1e-12 &&
+          (best < 0 || f.damage[i] - ref[i] > f.damage[best] - ref[best]))
         best = i;
     if (best < 0) continue;
     const Place p = place_of(in.x[best], in, r);
-    m.initiation = Initiation{f.step, f.stress_MPa, fraction(f.stress_MPa), in.x[best], p.site, p.flaw};
+    m.initiation =
+        Initiation{f.step, f.stress_MPa, fraction(f.stress_MPa), in.x[best], p.site, p.flaw};
   }
   // Coalescence: the first frame with a crack touching both flaws of a pair.
   for (std::size_t k = 0; k < in.frames.size(); ++k) {
@@ -394,8 +419,9 @@ Metrics compute_metrics(const Input& in, const Rules& r) {
       for (std::size_t a = 0; a < c.flaws_touched.size(); ++a)
         for (std::size_t b = a + 1; b < c.flaws_touched.size(); ++b) {
           const int i = c.flaws_touched[a], j = c.flaws_touched[b];
-          const bool known = std::any_of(m.coalescences.begin(), m.coalescences.end(),
-                                         [&](const Coalescence& q) { return q.flaw_i == i && q.flaw_j == j; });
+          const bool known =
+              std::any_of(m.coalescences.begin(), m.coalescences.end(),
+                          [&](const Coalescence& q) { return q.flaw_i == i && q.flaw_j == j; });
           if (!known) m.coalescences.push_back({i, j, f.step, f.stress_MPa, c.type});
         }
   }
@@ -427,10 +453,13 @@ std::string to_json(const Metrics& m) {
   j["first_break_step"] = opt(m.first_break_step);
   if (m.initiation) {
     const Initiation& i = *m.initiation;
-    j["initiation"] = {{"step", i.step},         {"stress_MPa", i.stress_MPa},
+    j["initiation"] = {{"step", i.step},
+                       {"stress_MPa", i.stress_MPa},
                        {"fraction_of_peak", i.fraction_of_peak},
-                       {"x", i.at.x()},          {"y", i.at.y()},
-                       {"site", to_string(i.site)}, {"flaw", opt(i.flaw)}};
+                       {"x", i.at.x()},
+                       {"y", i.at.y()},
+                       {"site", to_string(i.site)},
+                       {"flaw", opt(i.flaw)}};
   } else {
     j["initiation"] = nullptr;
   }
@@ -438,23 +467,25 @@ std::string to_json(const Metrics& m) {
   for (const Crack& c : m.cracks) {
     json line = json::array();
     for (const Vec2& v : c.polyline) line.push_back({v.x(), v.y()});
-    j["cracks"].push_back({{"polyline", line},
-                           {"origin", to_string(c.origin)},
-                           {"flaw", opt(c.flaw)},
-                           {"tip", opt(c.tip)},
-                           {"direction_deg", c.direction_deg},
-                           {"mean_curvature_per_m", c.mean_curvature},
-                           {"length_m", c.length},
-                           {"points", c.points},
-                           {"type", c.type == CrackType::None ? json(nullptr) : json(to_string(c.type))},
-                           {"flaws_touched", c.flaws_touched}});
+    j["cracks"].push_back(
+        {{"polyline", line},
+         {"origin", to_string(c.origin)},
+         {"flaw", opt(c.flaw)},
+         {"tip", opt(c.tip)},
+         {"direction_deg", c.direction_deg},
+         {"mean_curvature_per_m", c.mean_curvature},
+         {"length_m", c.length},
+         {"points", c.points},
+         {"type", c.type == CrackType::None ? json(nullptr) : json(to_string(c.type))},
+         {"flaws_touched", c.flaws_touched}});
   }
   j["coalescence"] = json::array();
   for (const Coalescence& q : m.coalescences)
-    j["coalescence"].push_back({{"flaws", {q.flaw_i, q.flaw_j}},
-                                {"step", q.step},
-                                {"stress_MPa", q.stress_MPa},
-                                {"type", q.type == CrackType::None ? json(nullptr) : json(to_string(q.type))}});
+    j["coalescence"].push_back(
+        {{"flaws", {q.flaw_i, q.flaw_j}},
+         {"step", q.step},
+         {"stress_MPa", q.stress_MPa},
+         {"type", q.type == CrackType::None ? json(nullptr) : json(to_string(q.type))}});
   j["bands"] = {{"angles_deg", m.band_angles_deg}};
   return j.dump(2) + "\n";
 }

@@ -30,8 +30,8 @@ struct FrameDamage {
 };
 
 struct Input {
-  std::vector<Vec2> x;        // reference positions (m)
-  std::vector<int> region;    // 1 specimen, others boundary layers (docs/run-folder.md)
+  std::vector<Vec2> x;         // reference positions (m)
+  std::vector<int> region;     // 1 specimen, others boundary layers (docs/run-folder.md)
   double dx = 0, horizon = 0;  // m
   std::vector<Flaw> flaws;
   std::vector<FrameDamage> frames;  // increasing step; the first is the reference (step 0)

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "io/atomic_file.hpp"
 #include "core/kind_names.hpp"
+#include "io/atomic_file.hpp"
 #include "io/case_toml.hpp"
 #include "io/run_format.hpp"
 #include "pipeline/accuracy_metrics.hpp"
@@ -86,7 +86,8 @@ Setting parse_setting(const Case& base, const std::string& text) {
   std::string item;
   while (std::getline(items, item, ',')) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos) throw std::runtime_error("--setting \"" + text + "\": " + item + " is not key=value");
+    if (eq == std::string::npos)
+      throw std::runtime_error("--setting \"" + text + "\": " + item + " is not key=value");
     const std::string key = item.substr(0, eq);
     steps_given |= key == "solver.steps";
     rate_given |= key == "loading.rate";
@@ -124,11 +125,13 @@ Answers run_setting(const Setting& s, const fs::path& out) {
     std::cerr << fmt::format("accuracy: {} done before, reused\n", s.label);
   } else {
     fs::remove_all(dir);
-    std::cerr << fmt::format("accuracy: {} ({}, {} steps) ...\n", s.label, name_of(s.kase.solver.kind), s.kase.solver.steps);
+    std::cerr << fmt::format("accuracy: {} ({}, {} steps) ...\n", s.label,
+                             name_of(s.kase.solver.kind), s.kase.solver.steps);
     RunArgs run;
     run.render = false;
     run.quiet = true;
-    if (execute_run(s.kase, dir, run).stopped) throw std::runtime_error("stopped in " + dir.string());
+    if (execute_run(s.kase, dir, run).stopped)
+      throw std::runtime_error("stopped in " + dir.string());
   }
   const auto summary = nlohmann::json::parse(read_text(dir / run_format::kSummary));
   Answers a;
@@ -153,7 +156,9 @@ Errors compare(const Answers& a, const Answers& ref, double strain_end) {
            pipeline::curve_l2_error(a.curve, ref.curve, strain_end),
            pipeline::damage_share(a.damage, ref.damage), ""};
   if (!e.curve) e.note = fmt::format("curve ends before strain {:.4g}", strain_end);
-  if (!e.damage) e.note += std::string(e.note.empty() ? "" : "; ") + "other points than the reference's: damage not compared";
+  if (!e.damage)
+    e.note += std::string(e.note.empty() ? "" : "; ") +
+              "other points than the reference's: damage not compared";
   return e;
 }
 
@@ -163,10 +168,12 @@ std::string cell(const std::optional<double>& v) { return v ? fmt::format("{:.4g
 
 int accuracy_command(const AccuracyArgs& args) {
   const Case base = load_case(args.case_file);
-  if (args.rates.empty() && args.settings.empty()) throw std::runtime_error("accuracy: no settings (--rates, --setting)");
+  if (args.rates.empty() && args.settings.empty())
+    throw std::runtime_error("accuracy: no settings (--rates, --setting)");
   double ref_rate = args.reference_rate;
   if (ref_rate == 0) {
-    if (args.rates.empty()) throw std::runtime_error("accuracy: --reference-rate is needed without --rates");
+    if (args.rates.empty())
+      throw std::runtime_error("accuracy: --reference-rate is needed without --rates");
     ref_rate = *std::min_element(args.rates.begin(), args.rates.end());
   }
   // The reference and its neighbour at twice its rate. Load-rate errors of the fixed scheme fall
@@ -192,10 +199,10 @@ int accuracy_command(const AccuracyArgs& args) {
     const Errors e = compare(answers[i], ref, strain_end);
     errors.push_back(e);
     csv += fmt::format("{},{},{:g},{},{},{:.2f},{:.4f},{:.6g},{:.4g},{:.4g},{},{},{}\n",
-                       settings[i].label, name_of(c.solver.kind), std::fabs(c.loading.rate), c.solver.steps,
-                       answers[i].force_evaluations, answers[i].wall_s, answers[i].peak_stress,
-                       answers[i].peak_strain, e.peak_stress, e.peak_strain, cell(e.curve),
-                       cell(e.damage), e.note);
+                       settings[i].label, name_of(c.solver.kind), std::fabs(c.loading.rate),
+                       c.solver.steps, answers[i].force_evaluations, answers[i].wall_s,
+                       answers[i].peak_stress, answers[i].peak_strain, e.peak_stress, e.peak_strain,
+                       cell(e.curve), cell(e.damage), e.note);
     curve_points.push_back({settings[i].label, answers[i].wall_s, e.curve.value_or(0)});
     peak_points.push_back({settings[i].label, answers[i].wall_s, e.peak_stress});
   }
@@ -205,7 +212,8 @@ int accuracy_command(const AccuracyArgs& args) {
   const std::string judged = fmt::format(
       "reference: {} ({} steps of {:g} m). Its convergence is judged by its neighbour {} at twice "
       "the rate: from the neighbour to the reference the peak stress changes by {:.3g}, the peak "
-      "strain by {:.3g}, the curve (relative L2 up to strain {:.4g}, {:.0f} % past the peak) by {}, "
+      "strain by {:.3g}, the curve (relative L2 up to strain {:.4g}, {:.0f} % past the peak) by "
+      "{}, "
       "and a share {} of the points changes damage by more than 0.5. With errors about "
       "proportional to the rate these changes estimate the reference's own error: smaller errors "
       "in accuracy.csv are not resolved.\n",

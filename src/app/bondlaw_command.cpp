@@ -18,10 +18,10 @@ int bondlaw_command(const BondlawArgs& args) {
     const double h = kase.specimen.thickness, delta = kase.horizon();
     // One `key = value` line each, so scripts can read them.
     if (args.fracture_energy) {
-      std::cout << fmt::format("G_F = {:.10g} J/m^2\nW_f_over_c = {:.10g}\nhorizon = {:.10g} m\n"
-                               "thickness = {:.10g} m\n",
-                               fracture_energy(kase.material, h, delta),
-                               fracture_work_over_c(kase.material), delta, h);
+      std::cout << fmt::format(
+          "G_F = {:.10g} J/m^2\nW_f_over_c = {:.10g}\nhorizon = {:.10g} m\n"
+          "thickness = {:.10g} m\n",
+          fracture_energy(kase.material, h, delta), fracture_work_over_c(kase.material), delta, h);
       return 0;
     }
     if (args.target_gf) {

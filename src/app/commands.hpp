@@ -18,7 +18,7 @@ struct RunArgs {
   int threads = 0;
   bool quiet = false, force = false, resume = false, render = true, use_default = false;
   std::optional<double> checkpoint_minutes;  // --checkpoint-minutes; unset: the case's
-  Perturbation perturbation;  // --perturb / --seed (core/case.hpp)
+  Perturbation perturbation;                 // --perturb / --seed (core/case.hpp)
 };
 int run_command(const RunArgs& args);
 
@@ -97,8 +97,8 @@ struct BondlawArgs {
   std::string case_file;
   std::optional<double> from, to;
   int n = 401;
-  bool fracture_energy = false;       // print G_F instead of the table
-  std::optional<double> target_gf;    // print the beta_t giving this G_F (J/m^2) instead
+  bool fracture_energy = false;     // print G_F instead of the table
+  std::optional<double> target_gf;  // print the beta_t giving this G_F (J/m^2) instead
 };
 int bondlaw_command(const BondlawArgs& args);
 

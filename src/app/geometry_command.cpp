@@ -19,8 +19,7 @@ int geometry_command(const GeometryArgs& args) {
   Fields fields(body.n());
   const auto forces = make_force_model(kase.material, body);
   const auto obs = forces->observe(fields, true, false, false);
-  write_frame(args.out / "points.vtu", body, fields, obs, FrameContent{false, true},
-              FrameInfo{});
+  write_frame(args.out / "points.vtu", body, fields, obs, FrameContent{false, true}, FrameInfo{});
   if (!geo.flaws.empty()) write_polylines_vtp(args.out / "flaws.vtp", geo.flaws.outlines());
   std::cout << fmt::format("points {}\nbonds {}\nprebroken_bonds {}\n", body.points(), body.bonds(),
                            body.prebroken);

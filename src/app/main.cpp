@@ -3,9 +3,9 @@
 #include <iostream>
 #include <map>
 
-#include <CLI/CLI.hpp>
 #include <omp.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/version.hpp"
@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
   using namespace pdp::app;
   CLI::App app{"pdpipe: crack growth in rock-like materials with bond-based peridynamics"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("pdpipe ") + pdpipe_version() + " (commit " +
-                                        git_commit() + ")");
+  app.set_version_flag(
+      "--version", std::string("pdpipe ") + pdpipe_version() + " (commit " + git_commit() + ")");
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "Run a case (the built-in default when none is given)");
@@ -47,28 +47,49 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "Replace an existing run folder");
   run_cmd->add_flag("--resume", run.resume, "Continue a stopped run from its checkpoint (CASE is the run folder)");
   run_cmd->add_flag("!--no-render", run.render, "Skip the images at the end");
-  run_cmd->add_option("--set", run.sets, "Override a key of the case, e.g. --set grid.dx=1e-3 (repeatable; validated like the file)")->allow_extra_args(false);
-  run_cmd->add_flag("--default", run.use_default, "Run the built-in default case (as with no CASE)");
-  run_cmd->add_option("--checkpoint-minutes", run.checkpoint_minutes,
-                      "Wall-clock minutes between checkpoints after the first frame (default: output.checkpoint_minutes)")
+  run_cmd
+      ->add_option("--set", run.sets,
+                   "Override a key of the case, e.g. --set grid.dx=1e-3 (repeatable; validated "
+                   "like the file)")
+      ->allow_extra_args(false);
+  run_cmd->add_flag("--default", run.use_default,
+                    "Run the built-in default case (as with no CASE)");
+  run_cmd
+      ->add_option("--checkpoint-minutes", run.checkpoint_minutes,
+                   "Wall-clock minutes between checkpoints after the first frame (default: "
+                   "output.checkpoint_minutes)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--perturb", run.perturbation.relative, "Debug: perturb every bond weight by this relative amount (with --seed)")
+  run_cmd
+      ->add_option("--perturb", run.perturbation.relative,
+                   "Debug: perturb every bond weight by this relative amount (with --seed)")
       ->check(CLI::Range(0.0, 1e-3));
-  run_cmd->add_option("--seed", run.perturbation.seed, "Debug: seed of --perturb (0: no perturbation)");
+  run_cmd->add_option("--seed", run.perturbation.seed,
+                      "Debug: seed of --perturb (0: no perturbation)");
 
   bool keys_markdown = false;
-  auto* keys_cmd = app.add_subcommand("keys", "List every case-file key: unit, default, allowed values, meaning");
-  keys_cmd->add_flag("--markdown", keys_markdown, "The table of cases/README.md (between its key-table markers)");
+  auto* keys_cmd = app.add_subcommand(
+      "keys", "List every case-file key: unit, default, allowed values, meaning");
+  keys_cmd->add_flag("--markdown", keys_markdown,
+                     "The table of cases/README.md (between its key-table markers)");
 
   StabilityArgs stab;
-  auto* stab_cmd = app.add_subcommand("stability", "Solver stress tests: explicit steps against the stable one, a perturbation ensemble, no NaN in given cases");
+  auto* stab_cmd = app.add_subcommand("stability",
+                                      "Solver stress tests: explicit steps against the stable one, "
+                                      "a perturbation ensemble, no NaN in given cases");
   stab_cmd->add_option("case", stab.case_file, "Case of the explicit-step sweep and the ensemble");
   stab_cmd->add_option("-o,--out", stab.out, "Output folder")->required();
-  stab_cmd->add_option("--fractions", stab.fractions, "Explicit time steps as fractions of the stable one")->delimiter(',');
-  stab_cmd->add_option("--steps", stab.steps, "Steps of the explicit sweep and of each no-NaN run")->check(CLI::Range(1, 1000000));
-  stab_cmd->add_option("--seeds", stab.seeds, "Perturbed runs of the case (0: no ensemble)")->check(CLI::Range(0, 1000));
-  stab_cmd->add_option("--perturb", stab.perturb, "Relative perturbation of the ensemble")->check(CLI::Range(0.0, 1e-3));
-  stab_cmd->add_option("--cases", stab.cases, "Cases run with each solver kind and checked for non-finite values");
+  stab_cmd
+      ->add_option("--fractions", stab.fractions,
+                   "Explicit time steps as fractions of the stable one")
+      ->delimiter(',');
+  stab_cmd->add_option("--steps", stab.steps, "Steps of the explicit sweep and of each no-NaN run")
+      ->check(CLI::Range(1, 1000000));
+  stab_cmd->add_option("--seeds", stab.seeds, "Perturbed runs of the case (0: no ensemble)")
+      ->check(CLI::Range(0, 1000));
+  stab_cmd->add_option("--perturb", stab.perturb, "Relative perturbation of the ensemble")
+      ->check(CLI::Range(0.0, 1e-3));
+  stab_cmd->add_option("--cases", stab.cases,
+                       "Cases run with each solver kind and checked for non-finite values");
   stab_cmd->add_option("--threads", stab.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
 
   BenchArgs bench;
@@ -79,7 +100,8 @@ int main(int argc, char** argv) {
   std::map<std::string, pdp::MaterialModel> models;
   for (const auto& name : pdp::names_of<pdp::MaterialModel>())
     models[name] = *pdp::enum_named<pdp::MaterialModel>(name);
-  bench_cmd->add_option("--model", bench.model, "Bond law")->transform(CLI::CheckedTransformer(models));
+  bench_cmd->add_option("--model", bench.model, "Bond law")
+      ->transform(CLI::CheckedTransformer(models));
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
 
   GeometryArgs geo;
@@ -93,16 +115,22 @@ int main(int argc, char** argv) {
   law_cmd->add_option("--from", law.from, "First stretch (default: a little below the compressive fracture stretch)");
   law_cmd->add_option("--to", law.to, "Last stretch (default: a little above the tensile fracture stretch)");
   law_cmd->add_option("--n", law.n, "Number of rows")->check(CLI::Range(1, 10000000));
-  auto* law_gf = law_cmd->add_flag("--fracture-energy", law.fracture_energy,
-                                   "Print the fracture energy G_F (J/m^2) of the case instead of the table");
-  law_cmd->add_option("--target-gf", law.target_gf,
-                      "Print the beta_t that gives this G_F (J/m^2), other parameters kept")
+  auto* law_gf =
+      law_cmd->add_flag("--fracture-energy", law.fracture_energy,
+                        "Print the fracture energy G_F (J/m^2) of the case instead of the table");
+  law_cmd
+      ->add_option("--target-gf", law.target_gf,
+                   "Print the beta_t that gives this G_F (J/m^2), other parameters kept")
       ->check(CLI::PositiveNumber)
       ->excludes(law_gf);
 
   std::filesystem::path metrics_dir;
-  auto* metrics_cmd = app.add_subcommand("metrics", "Crack metrics of a run folder (initiation, cracks, coalescence, bands) into its metrics.json");
-  metrics_cmd->add_option("rundir", metrics_dir, "Run folder")->required()->check(CLI::ExistingDirectory);
+  auto* metrics_cmd = app.add_subcommand("metrics",
+                                         "Crack metrics of a run folder (initiation, cracks, "
+                                         "coalescence, bands) into its metrics.json");
+  metrics_cmd->add_option("rundir", metrics_dir, "Run folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
 
   StudyArgs study;
   auto* study_cmd = app.add_subcommand("study", "Convergence study (paper Figs. 9-10): the case at several horizons (m fixed) and several m (horizon fixed)");
@@ -113,19 +141,31 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--horizon", study.horizon, "Horizon of the fixed-horizon series, m");
   study_cmd->add_option("--ms", study.ms, "m values of the fixed-horizon series")->delimiter(',');
   study_cmd->add_option("--threads", study.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
-  auto* study_force = study_cmd->add_flag("--force", study.force, "Replace an existing study folder");
-  study_cmd->add_flag("--resume", study.resume, "Continue a stopped study (also what a rerun without --force does)")
+  auto* study_force =
+      study_cmd->add_flag("--force", study.force, "Replace an existing study folder");
+  study_cmd
+      ->add_flag("--resume", study.resume,
+                 "Continue a stopped study (also what a rerun without --force does)")
       ->excludes(study_force);
 
   AccuracyArgs acc;
-  auto* acc_cmd = app.add_subcommand("accuracy", "Run time against error: the case at several load rates and settings, each against a reference run");
+  auto* acc_cmd = app.add_subcommand("accuracy",
+                                     "Run time against error: the case at several load rates and "
+                                     "settings, each against a reference run");
   acc_cmd->add_option("case", acc.case_file, "Case file (TOML)")->required();
-  acc_cmd->add_option("-o,--out", acc.out, "Accuracy folder (finished runs in it are reused)")->required();
-  acc_cmd->add_option("--rates", acc.rates, "Load rates of the case's scheme, |m per step|")->delimiter(',');
-  acc_cmd->add_option("--reference-rate", acc.reference_rate, "Rate of the reference run (default: the smallest of --rates)")
+  acc_cmd->add_option("-o,--out", acc.out, "Accuracy folder (finished runs in it are reused)")
+      ->required();
+  acc_cmd->add_option("--rates", acc.rates, "Load rates of the case's scheme, |m per step|")
+      ->delimiter(',');
+  acc_cmd
+      ->add_option("--reference-rate", acc.reference_rate,
+                   "Rate of the reference run (default: the smallest of --rates)")
       ->check(CLI::PositiveNumber);
-  acc_cmd->add_option("--setting", acc.settings, "Extra setting \"label:key=value,key=value\" (repeatable)");
-  acc_cmd->add_option("--past-peak", acc.past_peak, "Compare curves up to this fraction past the reference's peak strain")
+  acc_cmd->add_option("--setting", acc.settings,
+                      "Extra setting \"label:key=value,key=value\" (repeatable)");
+  acc_cmd
+      ->add_option("--past-peak", acc.past_peak,
+                   "Compare curves up to this fraction past the reference's peak strain")
       ->check(CLI::Range(0.0, 10.0));
   acc_cmd->add_option("--threads", acc.threads, "OpenMP threads")->check(CLI::NonNegativeNumber);
   acc_cmd->add_flag("!--no-plot", acc.plot, "Skip the Pareto plots");
@@ -154,7 +194,12 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   // One place for the thread count of every computing command (0: OpenMP's default).
-  const int threads = *run_cmd ? run.threads : *bench_cmd ? bench.threads : *study_cmd ? study.threads : *acc_cmd ? acc.threads : *stab_cmd ? stab.threads : 0;
+  const int threads = *run_cmd     ? run.threads
+                      : *bench_cmd ? bench.threads
+                      : *study_cmd ? study.threads
+                      : *acc_cmd   ? acc.threads
+                      : *stab_cmd  ? stab.threads
+                                   : 0;
   if (threads > 0) omp_set_num_threads(threads);
   try {
     if (*run_cmd) return run_command(run);

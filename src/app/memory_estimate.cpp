@@ -1,8 +1,8 @@
 #include "app/memory_estimate.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -41,18 +41,21 @@ double polygon_area(const geometry::Polyline& outline) {
 // and connectivity 2 x 8 bytes, type 1 byte, index 8 bytes, region 4 bytes, one double per
 // scalar field and three for the displacement).
 double point_bytes(const Case& kase) {
-  const int scalars = int(kase.output.has(OutputField::Damage)) + int(kase.output.has(OutputField::BondDamage)) +
+  const int scalars = int(kase.output.has(OutputField::Damage)) +
+                      int(kase.output.has(OutputField::BondDamage)) +
                       int(kase.output.has(OutputField::StrainEnergyDensity));
   const bool adr = kase.solver.kind != SolverKind::Explicit;
   return 6 * 8 + 1 + 8 * 8 + 2 * 8 + (adr ? 2 * 8 : 0) + scalars * 8 +
-         (3 * 8 + 2 * 8 + 1 + 8 + 4 + scalars * 8 + (kase.output.has(OutputField::Displacement) ? 24 : 0));
+         (3 * 8 + 2 * 8 + 1 + 8 + 4 + scalars * 8 +
+          (kase.output.has(OutputField::Displacement) ? 24 : 0));
 }
 
 // Bytes per stored bond: the coefficient (double) and the law's history (two floats for the
 // irreversible rock law); a mesh also stores the neighbour (int32) and xi_x, xi_y, len, beta
 // (4 doubles), and its neighbour search holds one int32 per candidate while the bonds are made.
 double bond_bytes(const Case& kase) {
-  const bool history = kase.material.model == MaterialModel::Rock && kase.material.history != History::Elastic;
+  const bool history =
+      kase.material.model == MaterialModel::Rock && kase.material.history != History::Elastic;
   const double mesh = kase.grid.kind == GridKind::Mesh ? 4 + 4 * 8 + 4 : 0;
   return 8 + (history ? 8 : 0) + mesh;
 }
@@ -85,7 +88,8 @@ std::optional<std::int64_t> available_memory() {
   std::string line;
   long long kb = 0;
   while (std::getline(in, line))
-    if (std::sscanf(line.c_str(), "MemAvailable: %lld kB", &kb) == 1) return std::int64_t(kb) * 1024;
+    if (std::sscanf(line.c_str(), "MemAvailable: %lld kB", &kb) == 1)
+      return std::int64_t(kb) * 1024;
   return std::nullopt;
 }
 

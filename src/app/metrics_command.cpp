@@ -17,8 +17,9 @@ int metrics_command(const std::filesystem::path& rundir) {
   const analysis::Metrics m =
       analysis::compute_metrics(pipeline::read_metrics_input(rundir, kase.horizon()));
   write_file_atomic(rundir / "metrics.json", analysis::to_json(m));
-  std::cout << fmt::format("metrics in {}: {} crack(s), {} coalescence(s)", (rundir / "metrics.json").string(),
-                           m.cracks.size(), m.coalescences.size());
+  std::cout << fmt::format("metrics in {}: {} crack(s), {} coalescence(s)",
+                           (rundir / "metrics.json").string(), m.cracks.size(),
+                           m.coalescences.size());
   if (m.initiation)
     std::cout << fmt::format(", initiation at step {} ({})", m.initiation->step,
                              analysis::to_string(m.initiation->site));

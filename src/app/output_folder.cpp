@@ -40,22 +40,24 @@ std::string protected_reason(const fs::path& dir) {
 
 void refuse_protected_folder(const fs::path& dir) {
   if (const std::string why = protected_reason(dir); !why.empty())
-    throw std::runtime_error(fmt::format(
-        "{} is {}: pdpipe never replaces it; choose another output folder with -o", dir.string(), why));
+    throw std::runtime_error(
+        fmt::format("{} is {}: pdpipe never replaces it; choose another output folder with -o",
+                    dir.string(), why));
 }
 
 void claim_output_folder(const fs::path& dir, bool force) {
   if (!fs::exists(dir)) return;
   if (!fs::is_directory(dir))
-    throw std::runtime_error(fmt::format("{} is a file, not a folder: choose another output folder with -o",
-                                         dir.string()));
+    throw std::runtime_error(fmt::format(
+        "{} is a file, not a folder: choose another output folder with -o", dir.string()));
   if (fs::is_empty(dir)) return;
   refuse_protected_folder(dir);
   if (!run_format::is_run_folder(dir))
-    throw std::runtime_error(fmt::format(
-        "{} is not empty and is not a pdpipe run folder (it has no {}): not replacing it, even with "
-        "--force; choose another output folder with -o",
-        dir.string(), run_format::kMarker));
+    throw std::runtime_error(
+        fmt::format("{} is not empty and is not a pdpipe run folder (it has no {}): not replacing "
+                    "it, even with "
+                    "--force; choose another output folder with -o",
+                    dir.string(), run_format::kMarker));
   if (!force)
     throw std::runtime_error(fmt::format(
         "{} already holds a run; use --force to replace it, --resume to continue it, or -o to "

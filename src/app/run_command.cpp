@@ -16,7 +16,6 @@
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/version.hpp"
-#include "model/build_body.hpp"
 #include "core/errors.hpp"
 #include "core/kind_names.hpp"
 #include "io/atomic_file.hpp"
@@ -26,6 +25,7 @@
 #include "io/run_format.hpp"
 #include "io/run_table.hpp"
 #include "io/vtu_series.hpp"
+#include "model/build_body.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/x_server.hpp"
 #include "solvers/past_failure.hpp"
@@ -72,9 +72,11 @@ int run_command(const RunArgs& args) {
   if (args.resume) {
     if (args.case_file.empty()) throw std::runtime_error("--resume needs the run folder: pdpipe run --resume DIR");
     if (!args.sets.empty())
-      throw std::runtime_error("--set does not combine with --resume: a run continues the case of its case.toml");
+      throw std::runtime_error(
+          "--set does not combine with --resume: a run continues the case of its case.toml");
     if (args.perturbation.seed != 0)  // case.toml and the checkpoint do not hold it
-      throw std::runtime_error("--perturb does not combine with --resume: a run continues the case of its case.toml");
+      throw std::runtime_error(
+          "--perturb does not combine with --resume: a run continues the case of its case.toml");
     dir = args.case_file;
     kase = load_case(dir / rf::kCase);
   } else {
@@ -134,10 +136,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     id.case_hash = case_hash;
     id.started = rf::utc_now_iso8601();
     // The quasi-static solver's `time` is its load level.
-    id.time_unit = kase.solver.kind == SolverKind::Explicit      ? "s"
-                   : kase.solver.kind == SolverKind::Adr         ? "step"
+    id.time_unit = kase.solver.kind == SolverKind::Explicit         ? "s"
+                   : kase.solver.kind == SolverKind::Adr            ? "step"
                    : kase.loading.kind == LoadingKind::Displacement ? "m"
-                                                                 : "load factor";
+                                                                    : "load factor";
     write_file_atomic(dir / rf::kMarker, rf::run_json(id));
     write_file_atomic(dir / rf::kCase, case_text);
     if (!geo.flaws.empty()) write_polylines_vtp(dir / rf::kFlaws, geo.flaws.outlines());
@@ -168,7 +170,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  if (!args.resume) write_frame_of(StepRecord{});  // the reference state; response.csv starts at step 1
+  if (!args.resume)
+    write_frame_of(StepRecord{});  // the reference state; response.csv starts at step 1
 
   const int first = sim->step(), last = kase.solver.steps;
   const double checkpoint_every_s = 60 * checkpoint_minutes(args, kase.output.checkpoint_minutes);
@@ -205,7 +208,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
         (out.every > 0 && rec.step % out.every == 0) || sim->finished() || !ended.empty();
     if (frame) write_frame_of(rec);
     if (!ended.empty()) break;
-    const bool due = (frame && !checkpointed) || seconds_since(last_checkpoint) > checkpoint_every_s;
+    const bool due =
+        (frame && !checkpointed) || seconds_since(last_checkpoint) > checkpoint_every_s;
     if ((g_stop_requested || due) && !sim->finished()) {
       write_checkpoint();
       checkpointed = true;
@@ -226,11 +230,11 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const Timings& tm = sim->timings();
   const double solve_s = tm.force_s + tm.update_s;
   const Peak peak = find_peak(rows, sim->load().sense());
-  const std::string status =
-      !diverged.empty() ? "diverged"
-      : stopped         ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")"
-      : ended.empty()   ? "finished"
-                        : "ended past failure: " + ended;
+  const std::string status = !diverged.empty() ? "diverged"
+                             : stopped
+                                 ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")"
+                             : ended.empty() ? "finished"
+                                             : "ended past failure: " + ended;
   nlohmann::ordered_json j;
   j["format_version"] = rf::kVersion;
   j["case"] = kase.name;
@@ -275,24 +279,29 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["peak_step"] = peak.step;
   j["broken_bonds"] = rows.empty() ? 0 : rows.back().broken;
   if (kase.perturbation.seed != 0)  // not in case.toml (core/case.hpp): named here
-    j["perturbation"] = {{"relative", kase.perturbation.relative}, {"seed", kase.perturbation.seed}};
+    j["perturbation"] = {{"relative", kase.perturbation.relative},
+                         {"seed", kase.perturbation.seed}};
   write_file_atomic(dir / rf::kSummary, j.dump(2) + "\n");
   if (!diverged.empty())
-    throw std::runtime_error(fmt::format("{} (rows up to step {} kept in {})", diverged, sim->step(),
-                                         (dir / rf::kResponse).string()));
+    throw std::runtime_error(fmt::format("{} (rows up to step {} kept in {})", diverged,
+                                         sim->step(), (dir / rf::kResponse).string()));
 
   if (!args.quiet)
     std::cerr << fmt::format(
         "pdpipe: {} in {}: {} points, {} bonds, {} steps, {:.3g} bond updates/s on {} threads\n"
         "  timing: setup {:.2f} s, force {:.2f} s, update {:.2f} s, output {:.2f} s\n",
-        stopped ? "stopped" : ended.empty() ? "finished" : "ended past failure", dir.string(), points, bonds, sim->step(),
-        j["bond_updates_per_s"].get<double>(), threads, setup_s, tm.force_s, tm.update_s, output_s);
+        stopped         ? "stopped"
+        : ended.empty() ? "finished"
+                        : "ended past failure",
+        dir.string(), points, bonds, sim->step(), j["bond_updates_per_s"].get<double>(), threads,
+        setup_s, tm.force_s, tm.update_s, output_s);
   if (!stopped && args.render) {
     const auto t0 = clock::now();
     pipeline::PrivateXServer x;
     pipeline::render_run(dir, pipeline::RenderOptions{});
     if (!args.quiet)
-      std::cerr << fmt::format("  images in {} ({:.1f} s)\n", (dir / rf::kImages).string(), seconds_since(t0));
+      std::cerr << fmt::format("  images in {} ({:.1f} s)\n", (dir / rf::kImages).string(),
+                               seconds_since(t0));
   }
   return {stopped, peak.stress_MPa, peak.strain, setup_s + loop_s, points, bonds};
 }

@@ -55,14 +55,17 @@ Case elastic_traction(const Case& base) {
   Case c = base;
   c.solver.kind = SolverKind::Explicit;
   c.loading.kind = LoadingKind::Traction;
-  c.loading.sigma_x = 0.25 * (c.material.model == MaterialModel::Rock ? c.material.ft : c.material.E * c.material.s0);
+  c.loading.sigma_x =
+      0.25 *
+      (c.material.model == MaterialModel::Rock ? c.material.ft : c.material.E * c.material.s0);
   c.loading.sigma_y = 0;
   c.loading.ramp_steps = 0;
   return c;
 }
 
 std::string energy_sweep(const StabilityArgs& args, const Case& base, bool& ok) {
-  std::string csv = "dt_over_stable,dt_s,steps,max_energy_error,final_energy_ratio,broken_bonds,result\n";
+  std::string csv =
+      "dt_over_stable,dt_s,steps,max_energy_error,final_energy_ratio,broken_bonds,result\n";
   Case c = elastic_traction(base);
   const double stable = ExplicitIntegrator::stable_dt(build_case_body(c).body, c.material.density);
   for (double fraction : args.fractions) {
@@ -73,12 +76,14 @@ std::string energy_sweep(const StabilityArgs& args, const Case& base, bool& ok) 
     } catch (const CaseError& e) {
       const bool expected = fraction > 1.0;
       ok &= expected;
-      csv += fmt::format("{:g},{:.4g},0,,,,{}\n", fraction, c.solver.dt, expected ? "refused (as it must be)" : "FAIL: refused");
+      csv += fmt::format("{:g},{:.4g},0,,,,{}\n", fraction, c.solver.dt,
+                         expected ? "refused (as it must be)" : "FAIL: refused");
       continue;
     }
     if (fraction > 1.0) {
       ok = false;
-      csv += fmt::format("{:g},{:.4g},0,,,,FAIL: accepted above the stable step\n", fraction, c.solver.dt);
+      csv += fmt::format("{:g},{:.4g},0,,,,FAIL: accepted above the stable step\n", fraction,
+                         c.solver.dt);
       continue;
     }
     double worst = 0, ratio = 0;
@@ -132,9 +137,10 @@ std::string ensemble(const StabilityArgs& args, const Case& base) {
   }
   const auto [slo, shi] = std::minmax_element(stress.begin(), stress.end());
   const auto [elo, ehi] = std::minmax_element(strain.begin(), strain.end());
-  csv += fmt::format("# spread over {} runs: peak stress min {:.10g} max {:.10g} std {:.3g} MPa; "
-                     "peak strain min {:.10g} max {:.10g} std {:.3g}\n", stress.size(), *slo, *shi,
-                     std_of(stress), *elo, *ehi, std_of(strain));
+  csv += fmt::format(
+      "# spread over {} runs: peak stress min {:.10g} max {:.10g} std {:.3g} MPa; "
+      "peak strain min {:.10g} max {:.10g} std {:.3g}\n",
+      stress.size(), *slo, *shi, std_of(stress), *elo, *ehi, std_of(strain));
   return csv;
 }
 

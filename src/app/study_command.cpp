@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kHeader[] = "series,m,horizon_mm,dx_mm,points,bonds,peak_stress_MPa,peak_strain,wall_s\n";
+constexpr char kHeader[] =
+    "series,m,horizon_mm,dx_mm,points,bonds,peak_stress_MPa,peak_strain,wall_s\n";
 constexpr char kStudyCase[] = "study-case.toml";  // the base case, to continue only the same study
 
 struct Variant {
@@ -44,7 +45,8 @@ std::set<std::string> finished_keys(const std::string& csv) {
   std::getline(lines, line);  // header
   while (std::getline(lines, line)) {
     std::size_t end = 0;
-    for (int comma = 0; comma < 3 && end != std::string::npos; ++comma) end = line.find(',', end + 1);
+    for (int comma = 0; comma < 3 && end != std::string::npos; ++comma)
+      end = line.find(',', end + 1);
     if (end != std::string::npos) keys.insert(line.substr(0, end));
   }
   return keys;
@@ -56,8 +58,8 @@ std::string open_study(const StudyArgs& args, const std::string& base_toml) {
   if (fs::exists(out) && !fs::is_empty(out)) {
     // Only a study folder is replaced or continued, never a folder of anything else.
     if (!fs::exists(out / "convergence.csv"))
-      throw std::runtime_error(out.string() +
-                               " is not empty and holds no study (no convergence.csv): not using it");
+      throw std::runtime_error(
+          out.string() + " is not empty and holds no study (no convergence.csv): not using it");
     if (!args.force) {
       if (read_text(out / kStudyCase) != base_toml)
         throw std::runtime_error(out.string() +
@@ -110,13 +112,14 @@ int study_command(const StudyArgs& args) {
     if (r.stopped) {
       std::cerr << fmt::format(
           "study: stopped in {} (checkpoint written); run the same command again, or with "
-          "--resume, to continue\n", c.name);
+          "--resume, to continue\n",
+          c.name);
       return 130;
     }
     // wall_s of a variant continued from its checkpoint counts only the part after it.
-    const std::string row = fmt::format("{},{:g},{},{},{:.3f},{:.6f},{:.1f}\n", v.key(),
-                                        c.grid.dx * 1e3, r.points, r.bonds, r.peak_stress_MPa,
-                                        r.peak_strain, r.wall_s);
+    const std::string row =
+        fmt::format("{},{:g},{},{},{:.3f},{:.6f},{:.1f}\n", v.key(), c.grid.dx * 1e3, r.points,
+                    r.bonds, r.peak_stress_MPa, r.peak_strain, r.wall_s);
     csv += row;
     std::cerr << "  " << row;
     write_file_atomic(args.out / "convergence.csv", csv);

@@ -4,6 +4,6 @@
 namespace pdp::app {
 
 const char* pdpipe_version();  // "0.1.0"
-const char* git_commit();      // 12 hex digits, "-dirty" appended for uncommitted edits; or "unknown"
+const char* git_commit();  // 12 hex digits, "-dirty" appended for uncommitted edits; or "unknown"
 
 }  // namespace pdp::app

@@ -14,11 +14,11 @@
 namespace pdp {
 
 // The kinds a case chooses between; their case-file names are in io/case_schema.cpp only.
-enum class GridKind { Uniform, Mesh };            // cell centres (stencil) or gmsh centroids
-enum class MaterialModel { Pmb, Rock };           // Eq. 7 or Eqs. 9-19
-enum class History { Irreversible, Elastic };     // rock law's damage memory
+enum class GridKind { Uniform, Mesh };              // cell centres (stencil) or gmsh centroids
+enum class MaterialModel { Pmb, Rock };             // Eq. 7 or Eqs. 9-19
+enum class History { Irreversible, Elastic };       // rock law's damage memory
 enum class LoadingKind { Displacement, Traction };  // boundary layers or edge tractions
-enum class Lateral { Free, Fixed };               // layer x displacement
+enum class Lateral { Free, Fixed };                 // layer x displacement
 enum class SolverKind { Adr, Explicit, Quasistatic };
 enum class FlawKind { Straight, Sinusoid, Polyline };
 enum class OutputField { Damage, BondDamage, StrainEnergyDensity, Displacement };
@@ -99,8 +99,8 @@ struct SolverSpec {
   // Quasi-static solver: increments of the load level (m, or of the traction factor 0..1),
   // iterations per attempt, and the share of intact bonds one increment may break. A case
   // file leaves tolerance and the increments at 0 to get the defaults below (io/case_toml).
-  double max_increment = 0;      // |end| (traction: 1) / kQuasiStaticIncrements
-  double min_increment = 0;      // max_increment / kQuasiStaticHalvings
+  double max_increment = 0;  // |end| (traction: 1) / kQuasiStaticIncrements
+  double min_increment = 0;  // max_increment / kQuasiStaticHalvings
   int max_iterations = 20000;
   double max_broken_share = 1e-3;
   bool surface_correction = true;

@@ -55,9 +55,19 @@ class FdOutBuf : public std::streambuf {
   FdOutBuf(const FdOutBuf&) = delete;
   FdOutBuf& operator=(const FdOutBuf&) = delete;
   // Starts the CRC-32 and byte count afresh at the current position.
-  void begin_checksum() { flush_buffer(); crc_ = 0; bytes_ = 0; }
-  std::uint32_t checksum() { flush_buffer(); return crc_; }
-  std::uint64_t checksummed_bytes() { flush_buffer(); return bytes_; }
+  void begin_checksum() {
+    flush_buffer();
+    crc_ = 0;
+    bytes_ = 0;
+  }
+  std::uint32_t checksum() {
+    flush_buffer();
+    return crc_;
+  }
+  std::uint64_t checksummed_bytes() {
+    flush_buffer();
+    return bytes_;
+  }
   // Flushes, fsyncs and closes; throws WriteError on any failure so far.
   void close();
 

@@ -38,17 +38,23 @@ std::string KeyDef<T>::leaf() const {
 template <class T>
 std::string KeyDef<T>::allowed() const {
   switch (type) {
-    case KeyType::Number: return range.text(unit);
+    case KeyType::Number:
+      return range.text(unit);
     case KeyType::Integer:
       if (range.hi == Range::kInf) return fmt::format("an integer >= {:g}", range.lo);
       return fmt::format("an integer in [{:.0f}, {:.0f}]", range.lo, range.hi);
-    case KeyType::Boolean: return "true or false";
-    case KeyType::String: return "a string";
-    case KeyType::Choice: return fmt::format("one of \"{}\"", fmt::join(choices, "\", \""));
+    case KeyType::Boolean:
+      return "true or false";
+    case KeyType::String:
+      return "a string";
+    case KeyType::Choice:
+      return fmt::format("one of \"{}\"", fmt::join(choices, "\", \""));
     case KeyType::FieldList:
       return fmt::format("a list of \"{}\"", fmt::join(choices, "\", \""));
-    case KeyType::Point: return "a point [x, y] (m)";
-    case KeyType::PointList: return "at least two points [[x, y], ...] (m)";
+    case KeyType::Point:
+      return "a point [x, y] (m)";
+    case KeyType::PointList:
+      return "at least two points [[x, y], ...] (m)";
   }
   return "";
 }
@@ -84,7 +90,7 @@ template <class T, class Ref>
 KeyDef<T> integer(std::string name, std::string unit, double lo, double hi, std::string help,
                   Ref ref) {
   auto k = key<T>(std::move(name), KeyType::Integer, std::move(unit), Range{lo, hi}, {},
-              std::move(help));
+                  std::move(help));
   k.set = [ref](T& t, const KeyValue& v) { ref(t) = int(std::get<std::int64_t>(v)); };
   k.get = [ref](const T& t) { return KeyValue(std::int64_t(ref(const_cast<T&>(t)))); };
   return k;
@@ -122,148 +128,177 @@ std::vector<KeyDef<Case>> make_case_keys() {
   const Range size{0, 100, true};
   const Range gamma{0.01, 1, false, true}, beta{1, 100, true};
   std::vector<KeyDef<C>> k;
+  k.push_back(
+      with_default(string<C>(
+                       "name",
+                       "names the run folder `runs/<name>` and the images; letters, digits, "
+                       "`-_.`, not only dots",
+                       [](C & c) -> auto& { return c.name; }),
+                   "the file's name"));
+  k.push_back(number<C>(
+      "specimen.width", "m", size, "the rectangle's width",
+      [](C & c) -> auto& { return c.specimen.width; }));
+  k.push_back(number<C>(
+      "specimen.height", "m", size, "the rectangle's height",
+      [](C & c) -> auto& { return c.specimen.height; }));
+  k.push_back(number<C>(
+      "specimen.thickness", "m", size, "plane-stress thickness h (the paper gives none)",
+      [](C & c) -> auto& { return c.specimen.thickness; }));
   k.push_back(with_default(
-      string<C>("name", "names the run folder `runs/<name>` and the images; letters, digits, "
-                        "`-_.`, not only dots",
-                [](C& c) -> auto& { return c.name; }),
-      "the file's name"));
-  k.push_back(number<C>("specimen.width", "m", size, "the rectangle's width",
-                        [](C& c) -> auto& { return c.specimen.width; }));
-  k.push_back(number<C>("specimen.height", "m", size, "the rectangle's height",
-                        [](C& c) -> auto& { return c.specimen.height; }));
-  k.push_back(number<C>("specimen.thickness", "m", size,
-                        "plane-stress thickness h (the paper gives none)",
-                        [](C& c) -> auto& { return c.specimen.thickness; }));
-  k.push_back(with_default(
-      string<C>("specimen.geo",
-                "a gmsh .geo/.msh outline instead of the rectangle (path relative to the case "
-                "file); width and height are then ignored",
-                [](C& c) -> auto& { return c.specimen.geo; }),
+      string<C>(
+          "specimen.geo",
+          "a gmsh .geo/.msh outline instead of the rectangle (path relative to the case "
+          "file); width and height are then ignored",
+          [](C & c) -> auto& { return c.specimen.geo; }),
       "none"));
-  k.push_back(choice<GridKind, C>("grid.kind",
-                                  "cell centres of a square grid (stencil families) or gmsh "
-                                  "element centroids",
-                                  [](C& c) -> auto& { return c.grid.kind; }));
-  k.push_back(number<C>("grid.dx", "m", Range{1e-6, 25}, "grid spacing",
-                        [](C& c) -> auto& { return c.grid.dx; }));
-  k.push_back(integer<C>("grid.m", "-", 1, 10, "horizon delta = m dx",
-                         [](C& c) -> auto& { return c.grid.m; }));
+  k.push_back(choice<GridKind, C>(
+      "grid.kind",
+      "cell centres of a square grid (stencil families) or gmsh "
+      "element centroids",
+      [](C & c) -> auto& { return c.grid.kind; }));
+  k.push_back(number<C>(
+      "grid.dx", "m", Range{1e-6, 25}, "grid spacing", [](C & c) -> auto& { return c.grid.dx; }));
+  k.push_back(integer<C>(
+      "grid.m", "-", 1, 10, "horizon delta = m dx", [](C & c) -> auto& { return c.grid.m; }));
   k.push_back(choice<MaterialModel, C>(
       "material.model", "bond law: PMB (Eq. 7) or the paper's rock-like law (Eqs. 9-19)",
-      [](C& c) -> auto& { return c.material.model; }));
-  k.push_back(number<C>("material.E", "Pa", Range{1e3, 1e13, true}, "Young's modulus",
-                        [](C& c) -> auto& { return c.material.E; }));
+      [](C & c) -> auto& { return c.material.model; }));
+  k.push_back(number<C>(
+      "material.E", "Pa", Range{1e3, 1e13, true}, "Young's modulus",
+      [](C & c) -> auto& { return c.material.E; }));
   k.push_back(with_default(
-      number<C>("material.nu", "-", Range{0, 0.5, true, true},
-                "enters the micromodulus only (Eq. 6); bond-based PD in 2D is fixed at 1/3, a "
-                "warning says so when nu is far from it",
-                [](C& c) -> auto& { return c.material.nu; }),
+      number<C>(
+          "material.nu", "-", Range{0, 0.5, true, true},
+          "enters the micromodulus only (Eq. 6); bond-based PD in 2D is fixed at 1/3, a "
+          "warning says so when nu is far from it",
+          [](C & c) -> auto& { return c.material.nu; }),
       "1/3"));
-  k.push_back(number<C>("material.density", "kg/m^3", Range{1, 1e5},
-                        "mass density (explicit dynamics)",
-                        [](C& c) -> auto& { return c.material.density; }));
-  k.push_back(number<C>("material.s0", "-", Range{0, 1, true, true}, "PMB critical stretch",
-                        [](C& c) -> auto& { return c.material.s0; }));
-  k.push_back(number<C>("material.ft", "Pa", Range{1e3, 1e10},
-                        "uniaxial tensile strength (rock): s2t = ft/E",
-                        [](C& c) -> auto& { return c.material.ft; }));
-  k.push_back(number<C>("material.fc", "Pa", Range{1e3, 1e10},
-                        "uniaxial compressive strength, positive (rock): s2c = -fc/E",
-                        [](C& c) -> auto& { return c.material.fc; }));
-  k.push_back(number<C>("material.gamma_t", "-", gamma, "end of the linear band: s1t = gamma_t s2t",
-                        [](C& c) -> auto& { return c.material.gamma_t; }));
-  k.push_back(number<C>("material.beta_t", "-", beta, "tensile fracture stretch st = beta_t s2t",
-                        [](C& c) -> auto& { return c.material.beta_t; }));
-  k.push_back(number<C>("material.gamma_c", "-", gamma, "end of the linear band: s1c = gamma_c s2c",
-                        [](C& c) -> auto& { return c.material.gamma_c; }));
-  k.push_back(number<C>("material.beta_c", "-", beta,
-                        "compressive fracture stretch sc = beta_c s2c",
-                        [](C& c) -> auto& { return c.material.beta_c; }));
-  k.push_back(choice<History, C>("material.history",
-                                 "rock law: secant unloading with per-sign envelopes, or damage "
-                                 "from the current stretch only (docs/model.md §3.2)",
-                                 [](C& c) -> auto& { return c.material.history; }));
-  k.push_back(choice<LoadingKind, C>("loading.kind",
-                                     "boundary layers moved top and bottom, or edge tractions",
-                                     [](C& c) -> auto& { return c.loading.kind; }));
-  k.push_back(number<C>("loading.rate", "m per step (ADR), m/s (explicit)", Range{-1, 1},
-                        "speed of each layer; negative closes the gap (compression)",
-                        [](C& c) -> auto& { return c.loading.rate; }));
-  k.push_back(integer<C>("loading.layers", "rows", 1, 20,
-                         "rows of virtual boundary points above and below the specimen",
-                         [](C& c) -> auto& { return c.loading.layers; }));
-  k.push_back(choice<Lateral, C>("loading.lateral",
-                                 "layer x displacement integrated, or held at 0 (rough platens)",
-                                 [](C& c) -> auto& { return c.loading.lateral; }));
-  k.push_back(number<C>("loading.sigma_x", "Pa", Range{-1e10, 1e10},
-                        "traction on the left and right edges, tension positive, as a body force "
-                        "sigma/dx on the outermost points",
-                        [](C& c) -> auto& { return c.loading.sigma_x; }));
-  k.push_back(number<C>("loading.sigma_y", "Pa", Range{-1e10, 1e10},
-                        "traction on the top and bottom edges, tension positive",
-                        [](C& c) -> auto& { return c.loading.sigma_y; }));
-  k.push_back(number<C>("loading.ramp_steps", "steps", Range{0, 1e9},
-                        "tractions grow linearly over this many steps (0: applied at once)",
-                        [](C& c) -> auto& { return c.loading.ramp_steps; }));
-  k.push_back(number<C>("loading.end", "m", Range{-1, 1},
-                        "quasi-static solver (required, not 0, for displacement loading): the "
-                        "final displacement of each layer, signed (< 0 compresses); traction "
-                        "loading ends at `sigma_x`, `sigma_y`; 0 for the other solvers",
-                        [](C& c) -> auto& { return c.loading.end; }));
-  k.push_back(choice<SolverKind, C>("solver.kind",
-                                    "adaptive dynamic relaxation (the paper's scheme), velocity "
-                                    "Verlet, or every load increment in equilibrium (README "
-                                    "\"Quasi-static solver\"; `steps` and `rate` are then unused)",
-                                    [](C& c) -> auto& { return c.solver.kind; }));
-  k.push_back(integer<C>("solver.steps", "-", 1, 1e9, "load steps",
-                         [](C& c) -> auto& { return c.solver.steps; }));
+  k.push_back(number<C>(
+      "material.density", "kg/m^3", Range{1, 1e5}, "mass density (explicit dynamics)",
+      [](C & c) -> auto& { return c.material.density; }));
+  k.push_back(number<C>(
+      "material.s0", "-", Range{0, 1, true, true}, "PMB critical stretch",
+      [](C & c) -> auto& { return c.material.s0; }));
+  k.push_back(number<C>(
+      "material.ft", "Pa", Range{1e3, 1e10}, "uniaxial tensile strength (rock): s2t = ft/E",
+      [](C & c) -> auto& { return c.material.ft; }));
+  k.push_back(number<C>(
+      "material.fc", "Pa", Range{1e3, 1e10},
+      "uniaxial compressive strength, positive (rock): s2c = -fc/E",
+      [](C & c) -> auto& { return c.material.fc; }));
+  k.push_back(number<C>(
+      "material.gamma_t", "-", gamma, "end of the linear band: s1t = gamma_t s2t",
+      [](C & c) -> auto& { return c.material.gamma_t; }));
+  k.push_back(number<C>(
+      "material.beta_t", "-", beta, "tensile fracture stretch st = beta_t s2t",
+      [](C & c) -> auto& { return c.material.beta_t; }));
+  k.push_back(number<C>(
+      "material.gamma_c", "-", gamma, "end of the linear band: s1c = gamma_c s2c",
+      [](C & c) -> auto& { return c.material.gamma_c; }));
+  k.push_back(number<C>(
+      "material.beta_c", "-", beta, "compressive fracture stretch sc = beta_c s2c",
+      [](C & c) -> auto& { return c.material.beta_c; }));
+  k.push_back(choice<History, C>(
+      "material.history",
+      "rock law: secant unloading with per-sign envelopes, or damage "
+      "from the current stretch only (docs/model.md §3.2)",
+      [](C & c) -> auto& { return c.material.history; }));
+  k.push_back(choice<LoadingKind, C>(
+      "loading.kind", "boundary layers moved top and bottom, or edge tractions",
+      [](C & c) -> auto& { return c.loading.kind; }));
+  k.push_back(number<C>(
+      "loading.rate", "m per step (ADR), m/s (explicit)", Range{-1, 1},
+      "speed of each layer; negative closes the gap (compression)",
+      [](C & c) -> auto& { return c.loading.rate; }));
+  k.push_back(integer<C>(
+      "loading.layers", "rows", 1, 20,
+      "rows of virtual boundary points above and below the specimen",
+      [](C & c) -> auto& { return c.loading.layers; }));
+  k.push_back(choice<Lateral, C>(
+      "loading.lateral", "layer x displacement integrated, or held at 0 (rough platens)",
+      [](C & c) -> auto& { return c.loading.lateral; }));
+  k.push_back(number<C>(
+      "loading.sigma_x", "Pa", Range{-1e10, 1e10},
+      "traction on the left and right edges, tension positive, as a body force "
+      "sigma/dx on the outermost points",
+      [](C & c) -> auto& { return c.loading.sigma_x; }));
+  k.push_back(number<C>(
+      "loading.sigma_y", "Pa", Range{-1e10, 1e10},
+      "traction on the top and bottom edges, tension positive",
+      [](C & c) -> auto& { return c.loading.sigma_y; }));
+  k.push_back(number<C>(
+      "loading.ramp_steps", "steps", Range{0, 1e9},
+      "tractions grow linearly over this many steps (0: applied at once)",
+      [](C & c) -> auto& { return c.loading.ramp_steps; }));
+  k.push_back(number<C>(
+      "loading.end", "m", Range{-1, 1},
+      "quasi-static solver (required, not 0, for displacement loading): the "
+      "final displacement of each layer, signed (< 0 compresses); traction "
+      "loading ends at `sigma_x`, `sigma_y`; 0 for the other solvers",
+      [](C & c) -> auto& { return c.loading.end; }));
+  k.push_back(choice<SolverKind, C>(
+      "solver.kind",
+      "adaptive dynamic relaxation (the paper's scheme), velocity "
+      "Verlet, or every load increment in equilibrium (README "
+      "\"Quasi-static solver\"; `steps` and `rate` are then unused)",
+      [](C & c) -> auto& { return c.solver.kind; }));
+  k.push_back(integer<C>(
+      "solver.steps", "-", 1, 1e9, "load steps", [](C & c) -> auto& { return c.solver.steps; }));
   k.push_back(with_default(
-      number<C>("solver.dt", "- (ADR), s (explicit)", Range{0, 1e6},
-                "time step; explicit 0 means 0.8 x the stable step; an explicit dt above the "
-                "stable step is refused with both numbers",
-                [](C& c) -> auto& { return c.solver.dt; }),
+      number<C>(
+          "solver.dt", "- (ADR), s (explicit)", Range{0, 1e6},
+          "time step; explicit 0 means 0.8 x the stable step; an explicit dt above the "
+          "stable step is refused with both numbers",
+          [](C & c) -> auto& { return c.solver.dt; }),
       "1 (ADR, quasistatic), 0 (explicit)"));
-  k.push_back(integer<C>("solver.iterations_per_step", "-", 1, 1e6,
-                         "ADR iterations per load increment (the paper: 1), an upper bound when "
-                         "`tolerance` is set",
-                         [](C& c) -> auto& { return c.solver.iterations_per_step; }));
+  k.push_back(integer<C>(
+      "solver.iterations_per_step", "-", 1, 1e6,
+      "ADR iterations per load increment (the paper: 1), an upper bound when "
+      "`tolerance` is set",
+      [](C & c) -> auto& { return c.solver.iterations_per_step; }));
   k.push_back(with_default(
-      number<C>("solver.tolerance", "-", Range{0, 1, false, true},
-                "ADR: stop iterating an increment when the residual (free-DOF force norm over "
-                "the loaded-DOF force norm) falls below it; quasi-static: every increment is "
-                "iterated until it does",
-                [](C& c) -> auto& { return c.solver.tolerance; }),
+      number<C>(
+          "solver.tolerance", "-", Range{0, 1, false, true},
+          "ADR: stop iterating an increment when the residual (free-DOF force norm over "
+          "the loaded-DOF force norm) falls below it; quasi-static: every increment is "
+          "iterated until it does",
+          [](C & c) -> auto& { return c.solver.tolerance; }),
       "0 (ADR: fixed iterations), 1e-4 (quasistatic)"));
   k.push_back(with_default(
-      number<C>("solver.max_increment", "m (traction: load factor)", Range{0, 1e6},
-                "quasi-static: the largest increment of the load level; increments start there, "
-                "are halved on trouble and double back after easy ones",
-                [](C& c) -> auto& { return c.solver.max_increment; }),
+      number<C>(
+          "solver.max_increment", "m (traction: load factor)", Range{0, 1e6},
+          "quasi-static: the largest increment of the load level; increments start there, "
+          "are halved on trouble and double back after easy ones",
+          [](C & c) -> auto& { return c.solver.max_increment; }),
       "abs(`loading.end`)/50 (traction: 1/50)"));
   k.push_back(with_default(
-      number<C>("solver.min_increment", "m (traction: load factor)", Range{0, 1e6},
-                "quasi-static: the floor of halving; an attempt that still does not converge "
-                "there is an error naming these keys",
-                [](C& c) -> auto& { return c.solver.min_increment; }),
+      number<C>(
+          "solver.min_increment", "m (traction: load factor)", Range{0, 1e6},
+          "quasi-static: the floor of halving; an attempt that still does not converge "
+          "there is an error naming these keys",
+          [](C & c) -> auto& { return c.solver.min_increment; }),
       "`max_increment`/256"));
-  k.push_back(integer<C>("solver.max_iterations", "-", 1, 1e8,
-                         "quasi-static: ADR iterations of one attempt before its increment is "
-                         "halved",
-                         [](C& c) -> auto& { return c.solver.max_iterations; }));
-  k.push_back(number<C>("solver.max_broken_share", "-", Range{0, 1, true, false},
-                        "quasi-static: an attempt that would break more than this share of the "
-                        "intact bonds is halved (accepted at the floor)",
-                        [](C& c) -> auto& { return c.solver.max_broken_share; }));
-  k.push_back(boolean<C>("solver.surface_correction",
-                         "energy-method surface correction (docs/model.md §5)",
-                         [](C& c) -> auto& { return c.solver.surface_correction; }));
-  k.push_back(integer<C>("output.every", "steps", 0, 1e9,
-                         "a frame every this many steps (0: the final frame only); the final "
-                         "step always writes one",
-                         [](C& c) -> auto& { return c.output.every; }));
+  k.push_back(integer<C>(
+      "solver.max_iterations", "-", 1, 1e8,
+      "quasi-static: ADR iterations of one attempt before its increment is "
+      "halved",
+      [](C & c) -> auto& { return c.solver.max_iterations; }));
+  k.push_back(number<C>(
+      "solver.max_broken_share", "-", Range{0, 1, true, false},
+      "quasi-static: an attempt that would break more than this share of the "
+      "intact bonds is halved (accepted at the floor)",
+      [](C & c) -> auto& { return c.solver.max_broken_share; }));
+  k.push_back(boolean<C>(
+      "solver.surface_correction", "energy-method surface correction (docs/model.md §5)",
+      [](C & c) -> auto& { return c.solver.surface_correction; }));
+  k.push_back(integer<C>(
+      "output.every", "steps", 0, 1e9,
+      "a frame every this many steps (0: the final frame only); the final "
+      "step always writes one",
+      [](C & c) -> auto& { return c.output.every; }));
   {
     auto f = key<C>("output.fields", KeyType::FieldList, "-", {}, names_of<OutputField>(),
-                "point fields of the frames; fields not asked for are not computed");
+                    "point fields of the frames; fields not asked for are not computed");
     f.set = [](C& c, const KeyValue& v) {
       c.output.fields = {};
       for (const auto& s : std::get<std::vector<std::string>>(v))
@@ -277,9 +312,10 @@ std::vector<KeyDef<Case>> make_case_keys() {
     };
     k.push_back(f);
   }
-  k.push_back(number<C>("output.checkpoint_minutes", "min", Range{0, 1e6, true},
-                        "wall-clock minutes between checkpoints of a running case",
-                        [](C& c) -> auto& { return c.output.checkpoint_minutes; }));
+  k.push_back(number<C>(
+      "output.checkpoint_minutes", "min", Range{0, 1e6, true},
+      "wall-clock minutes between checkpoints of a running case",
+      [](C & c) -> auto& { return c.output.checkpoint_minutes; }));
   return k;
 }
 
@@ -287,9 +323,9 @@ std::vector<KeyDef<FlawSpec>> make_flaw_keys() {
   using F = FlawSpec;
   const std::vector<FlawKind> placed = {FlawKind::Straight, FlawKind::Sinusoid};
   std::vector<KeyDef<F>> k;
-  k.push_back(choice<FlawKind, F>("flaw.kind",
-                                  "a segment, the non-straight flaw of Eq. 36, or a polyline",
-                                  [](F& f) -> auto& { return f.kind; }));
+  k.push_back(choice<FlawKind, F>(
+      "flaw.kind", "a segment, the non-straight flaw of Eq. 36, or a polyline",
+      [](F & f) -> auto& { return f.kind; }));
   {
     auto c = key<F>("flaw.center", KeyType::Point, "m", {}, {}, "flaw centre, inside the specimen");
     c.kinds = placed;
@@ -297,20 +333,22 @@ std::vector<KeyDef<FlawSpec>> make_flaw_keys() {
     c.get = [](const F& f) { return KeyValue(f.center); };
     k.push_back(c);
   }
-  auto length = number<F>("flaw.length", "m", Range{0, 100, true}, "flaw length L",
-                          [](F& f) -> auto& { return f.length; });
+  auto length = number<F>(
+      "flaw.length", "m", Range{0, 100, true}, "flaw length L",
+      [](F & f) -> auto& { return f.length; });
   length.kinds = placed;
   length.required = true;
   k.push_back(length);
-  auto angle = number<F>("flaw.angle_deg", "deg", Range{-360, 360},
-                         "from the x axis, counter-clockwise",
-                         [](F& f) -> auto& { return f.angle_deg; });
+  auto angle = number<F>(
+      "flaw.angle_deg", "deg", Range{-360, 360}, "from the x axis, counter-clockwise",
+      [](F & f) -> auto& { return f.angle_deg; });
   angle.kinds = placed;
   k.push_back(angle);
-  k.push_back(number<F>("flaw.width", "m", Range{0, 100},
-                        "0: a cut that breaks the bonds crossing it; > 0: the points inside are "
-                        "removed too",
-                        [](F& f) -> auto& { return f.width; }));
+  k.push_back(number<F>(
+      "flaw.width", "m", Range{0, 100},
+      "0: a cut that breaks the bonds crossing it; > 0: the points inside are "
+      "removed too",
+      [](F & f) -> auto& { return f.width; }));
   {
     auto p = key<F>("flaw.points", KeyType::PointList, "m", {}, {}, "vertices [[x, y], ...]");
     p.kinds = {FlawKind::Polyline};
@@ -328,8 +366,8 @@ void check_name(const Case& c) {
   const bool only_dots = std::all_of(n.begin(), n.end(), [](char ch) { return ch == '.'; });
   bool safe = !n.empty() && !only_dots && n.size() <= 200;
   for (char ch : n)
-    safe = safe && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ||
-                    ch == '.');
+    safe = safe &&
+           (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.');
   if (!safe)
     throw CaseError("name", fmt::format("must be one folder name of letters, digits, '-', '_' "
                                         "and '.' (not only dots, at most 200), got \"{}\"",
@@ -338,29 +376,27 @@ void check_name(const Case& c) {
 
 std::vector<CaseRule> make_rules() {
   std::vector<CaseRule> r;
-  r.push_back({"`name` (given, or the file's name) is one folder name: letters, digits, `-_.`, "
-               "not empty and not only dots",
-               check_name});
-  r.push_back({"`specimen.geo` names an existing file (relative to the case file)",
-               [](const Case& c) {
-                 if (c.specimen.geo.empty()) return;
-                 const auto dir = c.source.empty() ? std::filesystem::path(".")
-                                                   : c.source.parent_path();
-                 const auto path = dir / c.specimen.geo;
-                 if (!std::filesystem::is_regular_file(path))
-                   throw CaseError("specimen.geo",
-                                   "names a file that does not exist: " + path.string());
-               }});
-  r.push_back({"`grid.dx` <= min(`specimen.width`, `specimen.height`) / 4 (rectangles)",
-               [](const Case& c) {
-                 if (!c.specimen.geo.empty()) return;
-                 const double most = std::min(c.specimen.width, c.specimen.height) / 4;
-                 if (c.grid.dx > most)
-                   throw CaseError("grid.dx",
-                                   fmt::format("must be <= {:g} m (a quarter of the specimen's "
-                                               "smaller side), got {:g}",
-                                               most, c.grid.dx));
-               }});
+  r.push_back(
+      {"`name` (given, or the file's name) is one folder name: letters, digits, `-_.`, "
+       "not empty and not only dots",
+       check_name});
+  r.push_back(
+      {"`specimen.geo` names an existing file (relative to the case file)", [](const Case& c) {
+         if (c.specimen.geo.empty()) return;
+         const auto dir = c.source.empty() ? std::filesystem::path(".") : c.source.parent_path();
+         const auto path = dir / c.specimen.geo;
+         if (!std::filesystem::is_regular_file(path))
+           throw CaseError("specimen.geo", "names a file that does not exist: " + path.string());
+       }});
+  r.push_back(
+      {"`grid.dx` <= min(`specimen.width`, `specimen.height`) / 4 (rectangles)", [](const Case& c) {
+         if (!c.specimen.geo.empty()) return;
+         const double most = std::min(c.specimen.width, c.specimen.height) / 4;
+         if (c.grid.dx > most)
+           throw CaseError("grid.dx", fmt::format("must be <= {:g} m (a quarter of the specimen's "
+                                                  "smaller side), got {:g}",
+                                                  most, c.grid.dx));
+       }});
   r.push_back({"abs(`loading.rate`) <= `grid.dx` for displacement loading", [](const Case& c) {
                  if (c.loading.kind != LoadingKind::Displacement) return;
                  if (std::abs(c.loading.rate) > c.grid.dx)
@@ -369,14 +405,15 @@ std::vector<CaseRule> make_rules() {
                                                "at most one spacing per step), got {:g}",
                                                c.grid.dx, c.loading.rate));
                }});
-  r.push_back({"`grid.kind = \"mesh\"` needs `loading.kind = \"traction\"` (boundary layers are "
-               "rows of the uniform grid)",
-               [](const Case& c) {
-                 if (c.grid.kind == GridKind::Mesh && c.loading.kind != LoadingKind::Traction)
-                   throw CaseError("grid.kind",
-                                   "\"mesh\" supports loading.kind = \"traction\" only: boundary "
-                                   "layers are rows of the uniform grid");
-               }});
+  r.push_back(
+      {"`grid.kind = \"mesh\"` needs `loading.kind = \"traction\"` (boundary layers are "
+       "rows of the uniform grid)",
+       [](const Case& c) {
+         if (c.grid.kind == GridKind::Mesh && c.loading.kind != LoadingKind::Traction)
+           throw CaseError("grid.kind",
+                           "\"mesh\" supports loading.kind = \"traction\" only: boundary "
+                           "layers are rows of the uniform grid");
+       }});
   r.push_back({"`solver.dt` > 0 for ADR and quasistatic (0 is the explicit solver's \"choose\")",
                [](const Case& c) {
                  if (c.solver.kind != SolverKind::Explicit && !(c.solver.dt > 0))
@@ -384,60 +421,65 @@ std::vector<CaseRule> make_rules() {
                                                             "solver.kind = \"{}\", got {:g}",
                                                             name_of(c.solver.kind), c.solver.dt));
                }});
-  r.push_back({"`loading.end` is not 0 for `solver.kind = \"quasistatic\"` with displacement "
-               "loading, and 0 for the other solvers (they move the layers at `rate`)",
-               [](const Case& c) {
-                 const bool qs = c.solver.kind == SolverKind::Quasistatic;
-                 if (qs && c.loading.kind == LoadingKind::Displacement && c.loading.end == 0.0)
-                   throw CaseError("loading.end",
-                                   "must not be 0 for solver.kind = \"quasistatic\": it is the "
-                                   "final displacement of each layer (m, < 0 compresses)");
-                 if (!qs && c.loading.end != 0.0)
-                   throw CaseError("loading.end",
-                                   fmt::format("is the quasi-static solver's final displacement; "
-                                               "solver.kind = \"{}\" moves the layers at "
-                                               "loading.rate: remove it, got {:g}",
-                                               name_of(c.solver.kind), c.loading.end));
-               }});
-  r.push_back({"quasi-static: `solver.tolerance` > 0 and 0 < `solver.min_increment` <= "
-               "`solver.max_increment`",
-               [](const Case& c) {
-                 if (c.solver.kind != SolverKind::Quasistatic) return;
-                 const SolverSpec& v = c.solver;
-                 if (!(v.tolerance > 0))
-                   throw CaseError("solver.tolerance",
-                                   "must be > 0 for solver.kind = \"quasistatic\": every "
-                                   "increment is iterated until the residual is below it");
-                 if (!(v.max_increment > 0))
-                   throw CaseError("solver.max_increment",
-                                   fmt::format("must be > 0 for solver.kind = \"quasistatic\", "
-                                               "got {:g}", v.max_increment));
-                 if (!(v.min_increment > 0 && v.min_increment <= v.max_increment))
-                   throw CaseError("solver.min_increment",
-                                   fmt::format("must be in (0, solver.max_increment = {:g}], "
-                                               "got {:g}", v.max_increment, v.min_increment));
-               }});
-  r.push_back({"rock law: gamma + beta > 2 for each sign, the law's slope just past s1 at most "
-               "the elastic c (e.g. gamma 0.8 with beta 1.5 is refused), and the fracture "
-               "stretches beta ft/E and beta fc/E below 1",
-               [](const Case& c) {
-                 const MaterialSpec& m = c.material;
-                 if (m.model != MaterialModel::Rock) return;
-                 const RockEnvelope env(m);  // throws for the shape rules
-                 if (env.st >= 1.0)
-                   throw CaseError("material.beta_t",
-                                   fmt::format("beta_t * ft / E must be below 1 (a bond "
-                                               "stretched to twice its length), got {:g}",
-                                               env.st));
-                 if (env.sc <= -1.0)
-                   throw CaseError("material.beta_c",
-                                   fmt::format("beta_c * fc / E must be below 1 (a bond "
-                                               "squeezed to nothing), got {:g}",
-                                               -env.sc));
-               }});
-  r.push_back({"each `[[flaw]]` has `length` (straight, sinusoid) or `points` (polyline), and "
-               "only the keys of its kind",
-               [](const Case&) {}});  // checked by the parser, which sees which keys are given
+  r.push_back(
+      {"`loading.end` is not 0 for `solver.kind = \"quasistatic\"` with displacement "
+       "loading, and 0 for the other solvers (they move the layers at `rate`)",
+       [](const Case& c) {
+         const bool qs = c.solver.kind == SolverKind::Quasistatic;
+         if (qs && c.loading.kind == LoadingKind::Displacement && c.loading.end == 0.0)
+           throw CaseError("loading.end",
+                           "must not be 0 for solver.kind = \"quasistatic\": it is the "
+                           "final displacement of each layer (m, < 0 compresses)");
+         if (!qs && c.loading.end != 0.0)
+           throw CaseError("loading.end",
+                           fmt::format("is the quasi-static solver's final displacement; "
+                                       "solver.kind = \"{}\" moves the layers at "
+                                       "loading.rate: remove it, got {:g}",
+                                       name_of(c.solver.kind), c.loading.end));
+       }});
+  r.push_back(
+      {"quasi-static: `solver.tolerance` > 0 and 0 < `solver.min_increment` <= "
+       "`solver.max_increment`",
+       [](const Case& c) {
+         if (c.solver.kind != SolverKind::Quasistatic) return;
+         const SolverSpec& v = c.solver;
+         if (!(v.tolerance > 0))
+           throw CaseError("solver.tolerance",
+                           "must be > 0 for solver.kind = \"quasistatic\": every "
+                           "increment is iterated until the residual is below it");
+         if (!(v.max_increment > 0))
+           throw CaseError("solver.max_increment",
+                           fmt::format("must be > 0 for solver.kind = \"quasistatic\", "
+                                       "got {:g}",
+                                       v.max_increment));
+         if (!(v.min_increment > 0 && v.min_increment <= v.max_increment))
+           throw CaseError("solver.min_increment",
+                           fmt::format("must be in (0, solver.max_increment = {:g}], "
+                                       "got {:g}",
+                                       v.max_increment, v.min_increment));
+       }});
+  r.push_back(
+      {"rock law: gamma + beta > 2 for each sign, the law's slope just past s1 at most "
+       "the elastic c (e.g. gamma 0.8 with beta 1.5 is refused), and the fracture "
+       "stretches beta ft/E and beta fc/E below 1",
+       [](const Case& c) {
+         const MaterialSpec& m = c.material;
+         if (m.model != MaterialModel::Rock) return;
+         const RockEnvelope env(m);  // throws for the shape rules
+         if (env.st >= 1.0)
+           throw CaseError("material.beta_t",
+                           fmt::format("beta_t * ft / E must be below 1 (a bond "
+                                       "stretched to twice its length), got {:g}",
+                                       env.st));
+         if (env.sc <= -1.0)
+           throw CaseError("material.beta_c", fmt::format("beta_c * fc / E must be below 1 (a bond "
+                                                          "squeezed to nothing), got {:g}",
+                                                          -env.sc));
+       }});
+  r.push_back(
+      {"each `[[flaw]]` has `length` (straight, sinusoid) or `points` (polyline), and "
+       "only the keys of its kind",
+       [](const Case&) {}});  // checked by the parser, which sees which keys are given
   return r;
 }
 

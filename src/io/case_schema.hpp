@@ -39,11 +39,11 @@ template <class T>
 struct KeyDef {
   std::string name;  // dotted: "material.E"; flaw keys "flaw.length"
   KeyType type;
-  std::string unit;     // "Pa", "m", "-" ...
-  Range range;          // Number, Integer (and the coordinates of points: any finite)
+  std::string unit;                  // "Pa", "m", "-" ...
+  Range range;                       // Number, Integer (and the coordinates of points: any finite)
   std::vector<std::string> choices;  // Choice and FieldList entries
   std::string help;
-  std::string default_text;  // the reference's default column when not the struct's value
+  std::string default_text;     // the reference's default column when not the struct's value
   std::vector<FlawKind> kinds;  // flaw keys: the kinds that take it (empty: all)
   bool required = false;        // flaw keys: must be given for those kinds
   std::function<void(T&, const KeyValue&)> set;  // value already checked against the table

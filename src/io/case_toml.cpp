@@ -19,13 +19,20 @@ namespace {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date or time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
   }
 }
 
@@ -61,7 +68,8 @@ KeyValue read_value(const KeyDef<T>& k, const toml::node& n, const std::string& 
     case KeyType::Integer: {
       const auto i = n.value_exact<std::int64_t>();
       if (!i) return fail(fmt::format("must be {}, got {}", k.allowed(), type_name(n)));
-      if (!k.range.contains(double(*i))) return fail(fmt::format("must be {}, got {}", k.allowed(), *i));
+      if (!k.range.contains(double(*i)))
+        return fail(fmt::format("must be {}, got {}", k.allowed(), *i));
       return *i;
     }
     case KeyType::Boolean: {
@@ -93,7 +101,8 @@ KeyValue read_value(const KeyDef<T>& k, const toml::node& n, const std::string& 
       }
       return names;
     }
-    case KeyType::Point: return as_point(n, where);
+    case KeyType::Point:
+      return as_point(n, where);
     case KeyType::PointList: {
       const toml::array* a = n.as_array();
       if (!a || a->size() < 2) return fail("must be " + k.allowed());
@@ -118,10 +127,12 @@ std::string known_keys(const std::string& section) {
                      fmt::join(names, ", "));
 }
 
-void read_key(Case& c, const std::string& dotted, const toml::node& n, std::set<std::string>& given) {
+void read_key(Case& c, const std::string& dotted, const toml::node& n,
+              std::set<std::string>& given) {
   const KeyDef<Case>* k = find_case_key(dotted);
   const auto dot = dotted.find('.');
-  if (!k) throw CaseError(dotted, known_keys(dot == std::string::npos ? "" : dotted.substr(0, dot)));
+  if (!k)
+    throw CaseError(dotted, known_keys(dot == std::string::npos ? "" : dotted.substr(0, dot)));
   k->set(c, read_value(*k, n, dotted));
   given.insert(dotted);
 }
@@ -135,7 +146,8 @@ void read_flaws(const toml::node& n, Case& c) {
     const toml::table* t = (*arr)[i].as_table();
     if (!t) throw CaseError(where, "must be a table [[flaw]]");
     FlawSpec f;
-    if (const toml::node* kn = t->get("kind")) keys[0].set(f, read_value(keys[0], *kn, where + ".kind"));
+    if (const toml::node* kn = t->get("kind"))
+      keys[0].set(f, read_value(keys[0], *kn, where + ".kind"));
     auto applies = [&](const KeyDef<FlawSpec>& k) {
       return k.kinds.empty() || std::find(k.kinds.begin(), k.kinds.end(), f.kind) != k.kinds.end();
     };
@@ -145,7 +157,8 @@ void read_flaws(const toml::node& n, Case& c) {
     const std::string kind = name_of(f.kind);
     for (const auto& [name, node] : *t) {
       const std::string leaf(name.str()), key = where + "." + leaf;
-      const auto k = std::find_if(keys.begin(), keys.end(), [&](const auto& d) { return d.leaf() == leaf; });
+      const auto k =
+          std::find_if(keys.begin(), keys.end(), [&](const auto& d) { return d.leaf() == leaf; });
       if (k == keys.end() || !applies(*k))
         throw CaseError(key, fmt::format("{}; a {} flaw takes: {}",
                                          k == keys.end() ? "unknown key" : "not a key of its kind",
@@ -172,7 +185,8 @@ Case parse_root(const toml::table& root, const std::filesystem::path& file) {
     } else if (std::find(sections.begin(), sections.end(), key) != sections.end()) {
       const toml::table* t = node.as_table();
       if (!t) throw CaseError(key, "must be a table [" + key + "]");
-      for (const auto& [leaf, value] : *t) read_key(c, key + "." + std::string(leaf.str()), value, given);
+      for (const auto& [leaf, value] : *t)
+        read_key(c, key + "." + std::string(leaf.str()), value, given);
     } else {
       read_key(c, key, node, given);
     }
@@ -187,7 +201,8 @@ Case parse_root(const toml::table& root, const std::filesystem::path& file) {
     // The load level runs in m (displacement) or as the factor 0..1 of the tractions.
     const double span = c.loading.kind == LoadingKind::Displacement ? std::abs(c.loading.end) : 1.0;
     if (!given.count("solver.max_increment")) v.max_increment = span / kQuasiStaticIncrements;
-    if (!given.count("solver.min_increment")) v.min_increment = v.max_increment / kQuasiStaticHalvings;
+    if (!given.count("solver.min_increment"))
+      v.min_increment = v.max_increment / kQuasiStaticHalvings;
   }
   check_case_rules(c);
   return c;
@@ -201,14 +216,16 @@ struct Override {
 Override split_override(const std::string& text, const std::string& where) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw CaseFileError(fmt::format("{}: --set {}: expected KEY=VALUE, e.g. --set material.E=20e9", where, text));
+    throw CaseFileError(
+        fmt::format("{}: --set {}: expected KEY=VALUE, e.g. --set material.E=20e9", where, text));
   Override o{text, text.substr(0, eq), text.substr(eq + 1)};
   const KeyDef<Case>* k = find_case_key(o.key);
   if (!k)
-    throw CaseFileError(fmt::format(
-        "{}: --set {}: {}: {}", where, text, o.key,
-        o.key.rfind("flaw", 0) == 0 ? "[[flaw]] keys cannot be set from the command line; edit the case file"
-                                    : "unknown key (`pdpipe keys` lists them)"));
+    throw CaseFileError(
+        fmt::format("{}: --set {}: {}: {}", where, text, o.key,
+                    o.key.rfind("flaw", 0) == 0
+                        ? "[[flaw]] keys cannot be set from the command line; edit the case file"
+                        : "unknown key (`pdpipe keys` lists them)"));
   return o;
 }
 
@@ -234,7 +251,8 @@ void apply_override(toml::table& root, const Override& o) {
     return;
   }
   if (!root.contains(section)) root.insert(section, toml::table{});
-  if (toml::table* t = root.get(section)->as_table()) t->insert_or_assign(k.leaf(), std::move(value));
+  if (toml::table* t = root.get(section)->as_table())
+    t->insert_or_assign(k.leaf(), std::move(value));
 }
 
 std::string where_of(const std::filesystem::path& file) {

@@ -68,8 +68,9 @@ CheckpointHeader read_checkpoint_file(const fs::path& file, const CheckpointHead
   if (!in || std::memcmp(magic, kMagic, 7) != 0)
     throw std::runtime_error(name + ": not a pdpipe checkpoint");
   if (magic[7] != kMagic[7])  // "PDPCKPT1": the unversioned format of earlier pdpipes
-    throw std::runtime_error(name + ": checkpoint of an earlier pdpipe (format 1); this pdpipe reads format " +
-                             std::to_string(kCheckpointVersion));
+    throw std::runtime_error(
+        name + ": checkpoint of an earlier pdpipe (format 1); this pdpipe reads format " +
+        std::to_string(kCheckpointVersion));
   const auto version = get<std::uint32_t>(in);
   if (version != kCheckpointVersion)
     throw std::runtime_error(fmt::format("{}: checkpoint format version {}, this pdpipe reads {}",
@@ -91,12 +92,13 @@ CheckpointHeader read_checkpoint_file(const fs::path& file, const CheckpointHead
   if (h.case_hash != expected.case_hash)
     throw std::runtime_error(fmt::format(
         "{}: case.toml was changed after this checkpoint was written (case hash {}, checkpoint "
-        "{}); restore it to resume, or start a new run", name, expected.case_hash, h.case_hash));
+        "{}); restore it to resume, or start a new run",
+        name, expected.case_hash, h.case_hash));
   if (h.points != expected.points || h.bonds != expected.bonds)
     throw std::runtime_error(fmt::format(
         "{}: the checkpoint holds {} points and {} bonds, the case builds {} and {} (a different "
-        "pdpipe version {}?)", name, h.points, h.bonds, expected.points, expected.bonds,
-        h.pdpipe_version));
+        "pdpipe version {}?)",
+        name, h.points, h.bonds, expected.points, expected.bonds, h.pdpipe_version));
 
   // The payload must be whole and unchanged before any of it is loaded.
   const std::streamoff start = in.tellg();
@@ -106,7 +108,8 @@ CheckpointHeader read_checkpoint_file(const fs::path& file, const CheckpointHead
   std::uint32_t crc = 0;
   std::vector<char> chunk(1 << 20);
   for (std::streamoff left = length; left > 0;) {
-    const std::streamsize n = std::streamsize(std::min<std::streamoff>(left, std::streamoff(chunk.size())));
+    const std::streamsize n =
+        std::streamsize(std::min<std::streamoff>(left, std::streamoff(chunk.size())));
     in.read(chunk.data(), n);
     if (!in) throw std::runtime_error(name + ": checkpoint is truncated");
     crc = crc32_update(crc, chunk.data(), std::size_t(n));
@@ -117,7 +120,8 @@ CheckpointHeader read_checkpoint_file(const fs::path& file, const CheckpointHead
   if (!in || stored_length != std::uint64_t(length))
     throw std::runtime_error(name + ": checkpoint is truncated");
   if (stored_crc != crc)
-    throw std::runtime_error(name + ": checkpoint is corrupted (CRC-32 mismatch); it cannot be resumed");
+    throw std::runtime_error(name +
+                             ": checkpoint is corrupted (CRC-32 mismatch); it cannot be resumed");
   in.seekg(start);
   payload(in);
   if (!in || in.tellg() != start + length)

@@ -18,7 +18,7 @@ inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct CheckpointHeader {
   std::string pdpipe_version;
-  std::string case_hash;  // run_format::text_hash of case.toml
+  std::string case_hash;               // run_format::text_hash of case.toml
   std::int64_t points = 0, bonds = 0;  // stored (Body::n(), coef.size())
   int step = 0;
 };

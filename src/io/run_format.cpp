@@ -9,10 +9,10 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
+#include <nlohmann/json.hpp>
 
 namespace pdp::run_format {
 
@@ -25,7 +25,8 @@ int frame_step(std::string_view file) {
   if (file.size() <= prefix.size() + suffix.size() || !file.starts_with(prefix) ||
       !file.ends_with(suffix))
     return -1;
-  const std::string_view digits = file.substr(prefix.size(), file.size() - prefix.size() - suffix.size());
+  const std::string_view digits =
+      file.substr(prefix.size(), file.size() - prefix.size() - suffix.size());
   int step = -1;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), step);
   return ec == std::errc() && end == digits.data() + digits.size() ? step : -1;
@@ -103,7 +104,8 @@ std::vector<SeriesEntry> read_series(const fs::path& dir) {
 }
 
 std::string series_pvd(const std::vector<SeriesEntry>& entries) {
-  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  std::string x =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& e : entries)
     x += fmt::format("    <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n", e.time, e.file);
   x += "  </Collection>\n</VTKFile>\n";
@@ -122,7 +124,8 @@ std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> cells;
   for (std::size_t start = 0;;) {
     const std::size_t comma = line.find(',', start);
-    std::string_view cell = line.substr(start, comma == std::string_view::npos ? comma : comma - start);
+    std::string_view cell =
+        line.substr(start, comma == std::string_view::npos ? comma : comma - start);
     while (!cell.empty() && (cell.front() == ' ')) cell.remove_prefix(1);
     while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\r')) cell.remove_suffix(1);
     cells.push_back(cell);
@@ -164,7 +167,8 @@ Table read_table(const fs::path& file) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
       if (cell.empty() || *end != '\0')
-        throw std::runtime_error(fmt::format("{}:{}: not a number '{}'", file.string(), line_no, cell));
+        throw std::runtime_error(
+            fmt::format("{}:{}: not a number '{}'", file.string(), line_no, cell));
       table.columns[table.names[c]].push_back(v);
     }
   }

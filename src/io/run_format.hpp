@@ -32,8 +32,8 @@ inline constexpr char kImages[] = "images";
 // axial_stress_MPa (MPa, compression positive), broken_bonds (directed bonds), damping (ADR),
 // residual (ADR), iterations (force evaluations in the step).
 inline constexpr std::array<const char*, 8> kResponseColumns = {
-    "step", "time", "axial_strain", "axial_stress_MPa", "broken_bonds", "damping", "residual",
-    "iterations"};
+    "step",         "time",    "axial_strain", "axial_stress_MPa",
+    "broken_bonds", "damping", "residual",     "iterations"};
 
 std::string frame_name(int step);  // "frames/frame_NNNNNN.vtu"
 // The step of a frame_name, or -1 when `file` is not one.
@@ -53,7 +53,7 @@ struct RunIdentity {
 std::string run_json(const RunIdentity& id);
 // Reads dir/run.json; throws naming the file when it is absent or malformed.
 RunIdentity read_run_json(const std::filesystem::path& dir);
-bool is_run_folder(const std::filesystem::path& dir);    // holds run.json
+bool is_run_folder(const std::filesystem::path& dir);  // holds run.json
 
 // FNV-1a 64 of `text`, as 16 hex digits: the identity of a case.toml.
 std::string text_hash(std::string_view text);

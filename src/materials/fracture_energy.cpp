@@ -46,8 +46,8 @@ double beta_t_for_fracture_energy(const MaterialSpec& m, double thickness, doubl
   // W_f(beta)/s2^2 falls for beta < 3 - 2 gamma and grows above; the law also needs
   // beta >= 1 + sqrt(1 - gamma^2), where its slope past s1t reaches c (src/materials/rock.cpp).
   const double beta_lo = std::max(3.0 - 2.0 * g, 1.0 + std::sqrt(1.0 - g * g));
-  const double g_min = energy_per_work(m, thickness, horizon) * s2 * s2 *
-                       rock_work_over_s2sq(g, beta_lo);
+  const double g_min =
+      energy_per_work(m, thickness, horizon) * s2 * s2 * rock_work_over_s2sq(g, beta_lo);
   const auto unreachable = [&] {
     return CaseError("material.beta_t",
                      fmt::format("no beta_t gives G_F = {} J/m^2 with gamma_t = {}: the smallest "

@@ -106,8 +106,8 @@ struct RockElasticLaw {
 };
 static_assert(BondLaw<RockElasticLaw>);
 
-// The default (docs/model.md §3.2 "irreversible"): each sign keeps its own extreme stretch; inside its
-// envelope a bond unloads and reloads along the secant through that extreme, so damage never
+// The default (docs/model.md §3.2 "irreversible"): each sign keeps its own extreme stretch; inside
+// its envelope a bond unloads and reloads along the secant through that extreme, so damage never
 // heals, and tensile damage does not soften compression nor the reverse.
 struct RockIrreversibleLaw {
   RockEnvelope env;

@@ -95,8 +95,7 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
   body.family_volume.assign(n, 0.0);
   for (std::int64_t i = 0; i < n; ++i) {
     if (!body.present(i)) continue;
-    body.for_each_bond(i, [&](std::int64_t b, std::int64_t j, double, double, double,
-                              double beta) {
+    body.for_each_bond(i, [&](std::int64_t b, std::int64_t j, double, double, double, double beta) {
       const double vb = body.volume[j] * beta;
       body.family_volume[i] += vb;
       if (!flaws.empty() && flaws.cuts(body.x[i], body.y[i], body.x[j], body.y[j])) {

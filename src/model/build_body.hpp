@@ -15,8 +15,7 @@ int boundary_layers(const Case& kase);  // rows of each boundary layer (0 under 
 // loading. grid.kind "mesh": gmsh's element centroids and areas (geometry::mesh_points), bonds
 // as a CSR list. Both: builds the bonds with partial volumes, cuts those crossing a flaw, and
 // applies the surface correction if asked.
-Body build_body(const Case& kase, const geometry::Specimen& specimen,
-                const geometry::Flaws& flaws);
+Body build_body(const Case& kase, const geometry::Specimen& specimen, const geometry::Flaws& flaws);
 
 }  // namespace pdp
 

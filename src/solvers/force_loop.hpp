@@ -90,8 +90,9 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
       typename Law::History none{};
 #pragma omp simd reduction(+ : breaks)
       for (std::int64_t i = begin; i < end; ++i)
-        breaks += bond_force<Commit>(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i],
-                             coef[i], history_at<Law>(h, i, none), fx[i], fy[i]);
+        breaks +=
+            bond_force<Commit>(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i],
+                               coef[i], history_at<Law>(h, i, none), fx[i], fy[i]);
     }
     row_breaks[r] = breaks;
   }
@@ -118,8 +119,8 @@ std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::H
     typename Law::History none{};
     for (std::int64_t b = s.offsets[i]; b < s.offsets[i + 1]; ++b) {
       const std::int64_t j = s.j[b];
-      total += bond_force<Commit>(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i], uy[j] - uy[i],
-                          coef[b], history_at<Law>(h, b, none), fx, fy);
+      total += bond_force<Commit>(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i],
+                                  uy[j] - uy[i], coef[b], history_at<Law>(h, b, none), fx, fy);
     }
     f.fx[i] = fx;
     f.fy[i] = fy;

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "core/body.hpp"
-#include "solvers/loads/load.hpp"
 #include "solvers/force_model.hpp"
+#include "solvers/loads/load.hpp"
 
 namespace pdp {
 

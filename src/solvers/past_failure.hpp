@@ -19,9 +19,10 @@ constexpr double kPastFailureStrain = 0.05;
 // Why the run should end at this row, or "" to go on.
 inline std::string past_failure(const StepRecord& r) {
   if (std::abs(r.axial_strain) <= kPastFailureStrain) return "";
-  return fmt::format("the axial strain {:.3g} at step {} is beyond {:g}: the specimen has failed "
-                     "and the load runs on past it",
-                     r.axial_strain, r.step, kPastFailureStrain);
+  return fmt::format(
+      "the axial strain {:.3g} at step {} is beyond {:g}: the specimen has failed "
+      "and the load runs on past it",
+      r.axial_strain, r.step, kPastFailureStrain);
 }
 
 }  // namespace pdp

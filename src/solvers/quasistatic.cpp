@@ -76,11 +76,11 @@ void QuasiStaticSolver::start_attempt(Fields& f) {
 void QuasiStaticSolver::cut(Fields& f, const char* why) {
   const double h = 0.5 * h_;
   if (std::abs(h) < min_inc_ * (1 - 1e-12))
-    throw std::runtime_error(fmt::format(
-        "quasi-static increment from load level {:.6g} did not converge ({}) even at "
-        "solver.min_increment = {:.4g}: raise solver.max_iterations (now {}) or lower "
-        "solver.min_increment, or loosen solver.tolerance (now {:.3g})",
-        level_, why, min_inc_, max_it_, tol_));
+    throw std::runtime_error(
+        fmt::format("quasi-static increment from load level {:.6g} did not converge ({}) even at "
+                    "solver.min_increment = {:.4g}: raise solver.max_iterations (now {}) or lower "
+                    "solver.min_increment, or loosen solver.tolerance (now {:.3g})",
+                    level_, why, min_inc_, max_it_, tol_));
   h_ = h;
   ++pending_.cuts;
   ++stats_.cuts;
@@ -153,8 +153,8 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   return residual;
 }
 
-bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces,
-                                  const std::function<bool()>& stop, IncrementResult& out) {
+bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::function<bool()>& stop,
+                                  IncrementResult& out) {
   if (!in_attempt_) {
     pending_ = IncrementResult{};
     const double left = end_ - level_;
@@ -192,7 +192,8 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces,
     // Accept: commit the converged state (same forces, history updated, bonds broken).
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t broken = forces.compute(f);
-    pending_.force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    pending_.force_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     pending_.broken = broken;
     intact_ -= broken;

@@ -18,8 +18,9 @@
 // intact bonds, or when its secant slope of the stress falls under half the last increment's
 // (a peak is near: it is approached down to solver.min_increment, not stepped over). At
 // min_increment a non-converging attempt is an error naming the keys to change; too many
-// breaks or a fall there is accepted (sudden failure). An increment grows (x2, up to solver.max_increment)
-// after one that converged without breaking bonds in under a quarter of the iterations.
+// breaks or a fall there is accepted (sudden failure). An increment grows (x2, up to
+// solver.max_increment) after one that converged without breaking bonds in under a quarter of the
+// iterations.
 #pragma once
 
 #include <functional>
@@ -34,13 +35,13 @@
 namespace pdp {
 
 struct IncrementResult {
-  double level = 0;          // load level reached: m per layer, or the traction factor
-  double residual = 0;       // relative residual reached
-  double damping = 0;        // last ADR damping coefficient
-  int evaluations = 0;       // force evaluations spent, rejected attempts and commit included
-  int cuts = 0;              // attempts rejected on the way
-  std::int64_t broken = 0;   // directed bonds broken at commit
-  double force_s = 0;        // wall time in the force loop
+  double level = 0;         // load level reached: m per layer, or the traction factor
+  double residual = 0;      // relative residual reached
+  double damping = 0;       // last ADR damping coefficient
+  int evaluations = 0;      // force evaluations spent, rejected attempts and commit included
+  int cuts = 0;             // attempts rejected on the way
+  std::int64_t broken = 0;  // directed bonds broken at commit
+  double force_s = 0;       // wall time in the force loop
 };
 
 struct QuasiStaticStats {

@@ -97,8 +97,7 @@ StepRecord Simulation::advance() {
     rec.residual = inc.residual;
     rec.damping = inc.damping;
   } else if (explicit_) {
-    const IterationStats st =
-        explicit_->step(fields_, *forces_, [&](Fields&) { apply_load(n); });
+    const IterationStats st = explicit_->step(fields_, *forces_, [&](Fields&) { apply_load(n); });
     broken_ += st.broken;
     force_s = st.force_s;
     rec.time = n * case_.solver.dt;

@@ -65,7 +65,7 @@ TEST(CrackMetrics, StraightCrackFromATip) {
   EXPECT_NEAR(c.direction_deg, 90.0, 3.0);
   EXPECT_EQ(c.type, CrackType::Wing);
   EXPECT_NEAR(c.length, 0.0198, 4 * kDx);  // ends lie inside the damage (docs)
-  EXPECT_LT(c.mean_curvature, 20.0);  // straight: well under 1/(5 cm)
+  EXPECT_LT(c.mean_curvature, 20.0);       // straight: well under 1/(5 cm)
   EXPECT_TRUE(m.coalescences.empty());
 }
 
@@ -104,8 +104,11 @@ TEST(CrackMetrics, XOfTwoBands) {
   // With an axial splitting crack and damaged free edges, which are not bands (intact run of
   // the paper's 4.1 on a coarse grid: both appear).
   in.frames.push_back(frame(in, 500, -90.0,
-                            {{-r * ua, r * ua}, {-r * ub, r * ub}, {mm(0, -35), mm(0, 35)},
-                             {mm(-19.5, -35), mm(-19.5, 35)}, {mm(19.5, -35), mm(19.5, 35)}}));
+                            {{-r * ua, r * ua},
+                             {-r * ub, r * ub},
+                             {mm(0, -35), mm(0, 35)},
+                             {mm(-19.5, -35), mm(-19.5, 35)},
+                             {mm(19.5, -35), mm(19.5, 35)}}));
   const Metrics m = compute_metrics(in);
   ASSERT_EQ(m.band_angles_deg.size(), 2u);
   std::vector<double> got = m.band_angles_deg;
@@ -120,7 +123,8 @@ TEST(CrackMetrics, DamageAtTheLayersIsNoInitiation) {
   Input in = lattice();
   // Damage in the rows next to the top layer only (within one horizon of it).
   in.frames.push_back(frame(in, 100, -20.0, {{mm(-10, 39.5), mm(10, 39.5)}}));
-  in.frames.push_back(frame(in, 200, -30.0, {{mm(-10, 39.5), mm(10, 39.5)}, {mm(0, 0), mm(0, 10)}}));
+  in.frames.push_back(
+      frame(in, 200, -30.0, {{mm(-10, 39.5), mm(10, 39.5)}, {mm(0, 0), mm(0, 10)}}));
   const Metrics m = compute_metrics(in);
   ASSERT_TRUE(m.initiation);
   EXPECT_EQ(m.initiation->step, 200);

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "model/build_body.hpp"
 #include "core/micromodulus.hpp"
 #include "core/surface_correction.hpp"
+#include "model/build_body.hpp"
 
 namespace pdp {
 namespace {

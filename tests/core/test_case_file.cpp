@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
+#include "model/build_body.hpp"
 
 namespace pdp {
 namespace {
@@ -122,19 +122,20 @@ TEST(CaseFile, EveryShippedCaseRoundTripsExactly) {
 // case.toml that loads too (before, a default dx above a quarter of a small specimen passed
 // and the written case was refused on --resume).
 TEST(CaseFile, RulesHoldForDefaultsToo) {
-  expect_has(error_of("[specimen]\nwidth = 0.001\nheight = 0.002\n"),
-             "grid.dx: must be <= 0.00025 m (a quarter of the specimen's smaller side), got 0.0005");
+  expect_has(
+      error_of("[specimen]\nwidth = 0.001\nheight = 0.002\n"),
+      "grid.dx: must be <= 0.00025 m (a quarter of the specimen's smaller side), got 0.0005");
   expect_has(error_of("[grid]\ndx = 1e-6\n[loading]\nrate = -2e-6\n"),
              "loading.rate: must be within +-1e-06");
   expect_has(error_of("[loading]\nrate = -2e-6\n[grid]\ndx = 1e-6\n"), "loading.rate");
   // Traction loading does not use the rate, so it is not held to dx.
-  EXPECT_NO_THROW(parse_case("[grid]\ndx = 1e-6\n[specimen]\nwidth = 1e-4\nheight = 1e-4\n"
-                             "[loading]\nkind = \"traction\"\nrate = -2e-6\n",
-                             "ok.toml"));
+  EXPECT_NO_THROW(
+      parse_case("[grid]\ndx = 1e-6\n[specimen]\nwidth = 1e-4\nheight = 1e-4\n"
+                 "[loading]\nkind = \"traction\"\nrate = -2e-6\n",
+                 "ok.toml"));
   for (const char* text : {"[specimen]\nwidth = 0.004\nheight = 0.004\n[grid]\ndx = 1e-3\n",
                            "[grid]\ndx = 1e-6\n[specimen]\nwidth = 1e-5\nheight = 1e-5\n",
-                           "[solver]\nkind = \"explicit\"\n",
-                           "[grid]\nkind = \"mesh\"\n"}) {
+                           "[solver]\nkind = \"explicit\"\n", "[grid]\nkind = \"mesh\"\n"}) {
     Case c;
     try {
       c = parse_case(text, "t.toml");
@@ -147,8 +148,9 @@ TEST(CaseFile, RulesHoldForDefaultsToo) {
 
 TEST(CaseFile, SetOverridesAreValidatedAndNamed) {
   const std::string base = "[material]\nmodel = \"rock\"\n";
-  const Case c = parse_case(base, "base.toml", {"grid.dx=2e-3", "material.model=pmb",
-                                                "solver.kind=\"explicit\"", "name=over"});
+  const Case c =
+      parse_case(base, "base.toml",
+                 {"grid.dx=2e-3", "material.model=pmb", "solver.kind=\"explicit\"", "name=over"});
   EXPECT_EQ(c.grid.dx, 2e-3);
   EXPECT_EQ(c.material.model, MaterialModel::Pmb);
   EXPECT_EQ(c.solver.kind, SolverKind::Explicit);
@@ -186,7 +188,8 @@ TEST(CaseFile, MalformedCorpusIsRefused) {
     std::string first;
     std::getline(in, first);
     const std::string tag = "# expect: ";
-    const std::string expect = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "holds no keys";
+    const std::string expect =
+        first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "holds no keys";
     try {
       load_case(e.path());
       ADD_FAILURE() << e.path() << " was accepted";

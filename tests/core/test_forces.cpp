@@ -4,8 +4,8 @@
 #include <cmath>
 #include <omp.h>
 
-#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
+#include "model/build_body.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/run.hpp"
 

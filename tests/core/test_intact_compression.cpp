@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
-#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 #include "io/run_table.hpp"
+#include "model/build_body.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 #include "io/run_table.hpp"
+#include "model/build_body.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {

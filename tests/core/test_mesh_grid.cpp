@@ -8,8 +8,8 @@
 #include <numbers>
 #include <omp.h>
 
-#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
+#include "model/build_body.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/run.hpp"
 

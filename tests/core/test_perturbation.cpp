@@ -1,5 +1,6 @@
-// The debug perturbation of the bond weights (core/case.hpp Perturbation, applied in model/build_body.cpp): the stated relative
-// amount, reached and not exceeded; seed 0 leaves the body, and so every result, bit for bit.
+// The debug perturbation of the bond weights (core/case.hpp Perturbation, applied in
+// model/build_body.cpp): the stated relative amount, reached and not exceeded; seed 0 leaves the
+// body, and so every result, bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +20,8 @@ Case small_case() {
   c.grid.m = 3;
   c.material.model = MaterialModel::Rock;
   c.solver.steps = 40;
-  c.solver.surface_correction = false;  // its factors follow the perturbed weights: exact bound without
+  c.solver.surface_correction =
+      false;  // its factors follow the perturbed weights: exact bound without
   return c;
 }
 

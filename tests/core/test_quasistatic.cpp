@@ -8,10 +8,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/build_body.hpp"
 #include "io/case_toml.hpp"
 #include "io/run_table.hpp"
 #include "materials/rock.hpp"
+#include "model/build_body.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {
@@ -47,16 +47,18 @@ Case small_compression() {
 }  // namespace
 
 TEST(QuasiStatic, CaseFileDefaultsFollowTheLoadAndRoundTrip) {
-  const Case c = parse_case("[loading]\nend = -2e-4\n[solver]\nkind = \"quasistatic\"\n", "qs.toml");
+  const Case c =
+      parse_case("[loading]\nend = -2e-4\n[solver]\nkind = \"quasistatic\"\n", "qs.toml");
   EXPECT_EQ(c.solver.kind, SolverKind::Quasistatic);
   EXPECT_EQ(c.solver.tolerance, kQuasiStaticTolerance);
   EXPECT_EQ(c.solver.max_increment, 2e-4 / kQuasiStaticIncrements);
   EXPECT_EQ(c.solver.min_increment, c.solver.max_increment / kQuasiStaticHalvings);
   EXPECT_EQ(c.solver.dt, 1.0);
   EXPECT_EQ(parse_case(to_toml(c), "qs.toml"), c);  // the resolved case reads back the same
-  const Case t = parse_case("[loading]\nkind = \"traction\"\nsigma_x = 1e6\n[solver]\n"
-                            "kind = \"quasistatic\"\n",
-                            "qs.toml");
+  const Case t = parse_case(
+      "[loading]\nkind = \"traction\"\nsigma_x = 1e6\n[solver]\n"
+      "kind = \"quasistatic\"\n",
+      "qs.toml");
   EXPECT_EQ(t.solver.max_increment, 1.0 / kQuasiStaticIncrements);  // of the traction factor
   EXPECT_EQ(parse_case(to_toml(t), "qs.toml"), t);
   EXPECT_NO_THROW(load_case(PDP_SOURCE_DIR "/cases/paper/4.1-intact-compression-coarse-qs.toml"));
@@ -122,8 +124,8 @@ TEST(QuasiStatic, ChainOfRockBondsPeaksAtTheLawsPeak) {
         coef = b.coef[bond];
       });
     }
-  const double expected = b.c * env.g_over_c(env.s2t) * volume * coef /
-                          (c.specimen.width * c.specimen.thickness);
+  const double expected =
+      b.c * env.g_over_c(env.s2t) * volume * coef / (c.specimen.width * c.specimen.thickness);
   const auto rows = run_all(sim);
   // Tension: the axial stress is negative (compression positive), so the peak is the minimum.
   double lowest = 0;

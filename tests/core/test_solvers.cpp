@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "model/build_body.hpp"
 #include "core/errors.hpp"
 #include "io/case_toml.hpp"
+#include "model/build_body.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {

@@ -58,7 +58,8 @@ TEST(RunFormat, SeriesRoundTrip) {
 TEST(RunFormat, RunJsonRoundTrip) {
   const fs::path dir = work("run-json");
   EXPECT_FALSE(rf::is_run_folder(dir));
-  const rf::RunIdentity id{rf::kVersion, "0.1.0", "a case", rf::text_hash("x"), "2026-01-01T00:00:00Z", "s"};
+  const rf::RunIdentity id{rf::kVersion,           "0.1.0", "a case", rf::text_hash("x"),
+                           "2026-01-01T00:00:00Z", "s"};
   std::ofstream(dir / rf::kMarker) << rf::run_json(id);
   EXPECT_TRUE(rf::is_run_folder(dir));
   const rf::RunIdentity back = rf::read_run_json(dir);
@@ -82,10 +83,11 @@ TEST(AtomicFile, FailedWriteLeavesNoFile) {
   const fs::path dir = work("atomic");
   const fs::path file = dir / "a.txt";
   pdp::write_file_atomic(file, "first\n");
-  EXPECT_THROW(pdp::write_atomic_with(file, [](const fs::path& temp) {
-                 std::ofstream(temp) << "half";
-                 throw pdp::WriteError("simulated");
-               }),
+  EXPECT_THROW(pdp::write_atomic_with(file,
+                                      [](const fs::path& temp) {
+                                        std::ofstream(temp) << "half";
+                                        throw pdp::WriteError("simulated");
+                                      }),
                pdp::WriteError);
   std::ifstream in(file);
   std::string line;

@@ -85,7 +85,8 @@ std::vector<SitePoint> site_points(const SyntheticRun& run) {
   const double h = 1.4 * kDx, cx = 0.5 * run.nx * kDx, cy = 0.5 * run.ny * kDx;
   const double r = 0.5 * run.nx * kDx;
   auto node = [&](int i, int j) {
-    return std::array<double, 2>{i * h + 0.35 * h * jitter(i, j), j * h + 0.35 * h * jitter(j, i + 7)};
+    return std::array<double, 2>{i * h + 0.35 * h * jitter(i, j),
+                                 j * h + 0.35 * h * jitter(j, i + 7)};
   };
   const int cells = static_cast<int>(std::ceil(std::max(run.nx, run.ny) * kDx / h)) + 1;
   for (int j = 0; j < cells; ++j)

@@ -20,7 +20,7 @@ struct SyntheticRun {
   bool sed = true;
   // Points scattered as the centroids of a jittered triangulation of a disc (no boundary
   // layers), with unequal areas, as a "mesh" run's (grid.kind = "mesh"); else the lattice.
-  bool mesh = false;               // strain_energy_density in the frames (output.fields)
+  bool mesh = false;  // strain_energy_density in the frames (output.fields)
   int frames = 3;
 };
 

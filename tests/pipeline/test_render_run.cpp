@@ -157,7 +157,8 @@ void expect_sane_axes(const fs::path& rundir, int width) {
     EXPECT_LE(t.at.back(), t.hi);
     for (size_t i = 1; i < t.at.size(); ++i) {
       const double gap_px = (t.at[i] - t.at[i - 1]) / (t.hi - t.lo) * plot_px;
-      const double half_labels_px = 0.5 * glyph_px * static_cast<double>(t.labels[i].size() + t.labels[i - 1].size());
+      const double half_labels_px =
+          0.5 * glyph_px * static_cast<double>(t.labels[i].size() + t.labels[i - 1].size());
       EXPECT_GT(gap_px, half_labels_px + glyph_px) << t.labels[i - 1] << " and " << t.labels[i];
     }
   }
@@ -329,7 +330,8 @@ TEST(RenderRun, FieldsTheRunLacksAreSkipped) {
   options.deformed = true;
   options.every_frame = true;
   const fs::path dir = rendered("no_sed", no_sed, options);
-  for (const char* f : {"damage_final.png", "stress_strain.png", "deformed_final.png", "damage_000100.png"})
+  for (const char* f :
+       {"damage_final.png", "stress_strain.png", "deformed_final.png", "damage_000100.png"})
     EXPECT_TRUE(fs::exists(dir / "images" / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "images" / "sed_final.png"));
   EXPECT_LT(image_difference(dir / "images" / "damage_final.png",

@@ -19,8 +19,10 @@ Load::Load(const Body& body, Sense sense)
 
 std::unique_ptr<Load> make_load(const Body& body, const LoadingSpec& loading) {
   switch (loading.kind) {
-    case LoadingKind::Displacement: return std::make_unique<DisplacementLayers>(body, loading);
-    case LoadingKind::Traction: break;
+    case LoadingKind::Displacement:
+      return std::make_unique<DisplacementLayers>(body, loading);
+    case LoadingKind::Traction:
+      break;
   }
   return std::make_unique<EdgeTraction>(body, loading);
 }
