@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "solvers/integrator.hpp"
+#include "solvers/residual.hpp"
 
 namespace pdp {
 
@@ -56,10 +57,7 @@ IterationStats AdrIntegrator::iterate(Fields& f, ForceModel& forces) {
     for (std::int64_t i = r * block; i < std::min(n, (r + 1) * block); ++i) {
       if (!body_.present(i)) continue;
       const double Fx = f.fx[i] + f.bx[i], Fy = f.fy[i] + f.by[i];
-      // Residual of free DOFs against the force on loaded ones (reactions and tractions).
-      c += mx[i] * Fx * Fx + my[i] * Fy * Fy;
-      d += (1.0 - mx[i]) * f.fx[i] * f.fx[i] + (1.0 - my[i]) * f.fy[i] * f.fy[i] +
-           f.bx[i] * f.bx[i] + f.by[i] * f.by[i];
+      add_residual_terms(f, mx, my, i, c, d);
       if (first_) continue;
       // Diagonal local stiffness K1_ii (Eq. 33), u^T K1 u and u^T u over free DOFs (Eq. 32).
       if (mx[i] != 0.0 && f.vx[i] != 0.0) {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "solvers/integrator.hpp"
+#include "solvers/residual.hpp"
 
 namespace pdp {
 
@@ -109,10 +110,7 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
     for (std::int64_t i = r * block; i < std::min(n, (r + 1) * block); ++i) {
       if (!body_.present(i)) continue;
       const double Fx = f.fx[i] + f.bx[i], Fy = f.fy[i] + f.by[i];
-      // The residual of adr.cpp: free DOFs against the forces on loaded ones.
-      c += mx[i] * Fx * Fx + my[i] * Fy * Fy;
-      d += (1.0 - mx[i]) * f.fx[i] * f.fx[i] + (1.0 - my[i]) * f.fy[i] * f.fy[i] +
-           f.bx[i] * f.bx[i] + f.by[i] * f.by[i];
+      add_residual_terms(f, mx, my, i, c, d);
       if (first) continue;
       // Eqs. 32-33 as in adr.cpp, weighted by the whole displacement: dominated by the
       // elastic bulk, so a softening zone does not turn the estimate negative.
