@@ -1,5 +1,6 @@
 #include "pipeline/pareto_chart.hpp"
 
+#include "pipeline/chart_style.hpp"
 #include "pipeline/png_capture.hpp"
 
 #include <vtkAxis.h>
@@ -28,14 +29,8 @@ namespace {
 template <class T>
 using Ptr = vtkSmartPointer<T>;
 
-void style_axis(vtkAxis* axis, const char* title, int font) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontSize(font);
-  axis->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
-  axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontSize(font * 85 / 100);
-  axis->GetLabelProperties()->SetColor(0.0, 0.0, 0.0);
-  axis->GetPen()->SetColor(0, 0, 0);
+void style_log_axis(vtkAxis* axis, const char* title, int font) {
+  style_axis(axis, title, font);
   axis->SetLogScale(true);
 }
 
@@ -100,19 +95,15 @@ void write_pareto_chart(const std::vector<ParetoPoint>& points, const std::strin
     marker->SetLabel(p.label);
     chart->AddPlot(marker);
   }
-  style_axis(chart->GetAxis(vtkAxis::BOTTOM), "wall time (s)", font);
-  style_axis(chart->GetAxis(vtkAxis::LEFT), error_title.c_str(), font);
+  style_log_axis(chart->GetAxis(vtkAxis::BOTTOM), "wall time (s)", font);
+  style_log_axis(chart->GetAxis(vtkAxis::LEFT), error_title.c_str(), font);
   log_range(chart->GetAxis(vtkAxis::BOTTOM), tlo, thi);
   log_range(chart->GetAxis(vtkAxis::LEFT), elo, ehi);
 
   chart->SetShowLegend(true);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->GetLabelProperties()->SetFontSize(font);
-  chart->GetLegend()->GetLabelProperties()->SetColor(0.0, 0.0, 0.0);
-  chart->SetTitle(title);
-  chart->GetTitleProperties()->SetFontSize(font * 12 / 10);
-  chart->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
+  style_legend_and_title(chart, title, font);
 
   write_window_png(view->GetRenderWindow(), png);
 }

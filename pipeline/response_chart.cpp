@@ -1,5 +1,6 @@
 #include "pipeline/response_chart.hpp"
 
+#include "pipeline/chart_style.hpp"
 #include "pipeline/png_capture.hpp"
 #include "pipeline/run_folder.hpp"
 
@@ -42,16 +43,6 @@ Ptr<vtkTable> two_columns(const std::string& xname, const std::vector<double>& x
     table->AddColumn(column);
   }
   return table;
-}
-
-void style_axis(vtkAxis* axis, const char* title, int font) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontSize(font);
-  axis->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
-  axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontSize(font * 85 / 100);
-  axis->GetLabelProperties()->SetColor(0.0, 0.0, 0.0);
-  axis->GetPen()->SetColor(0, 0, 0);
 }
 
 void apply(vtkAxis* axis, const AxisTicks& t) {
@@ -207,11 +198,7 @@ void write_response_chart(const std::filesystem::path& rundir, const std::string
                                                       : vtkChartLegend::RIGHT);
   }
   chart->SetShowLegend(stress);  // one curve needs no legend: the axis titles name it
-  chart->GetLegend()->GetLabelProperties()->SetFontSize(font);
-  chart->GetLegend()->GetLabelProperties()->SetColor(0.0, 0.0, 0.0);
-  chart->SetTitle(title);
-  chart->GetTitleProperties()->SetFontSize(font * 12 / 10);
-  chart->GetTitleProperties()->SetColor(0.0, 0.0, 0.0);
+  style_legend_and_title(chart, title, font);
 
   write_window_png(view->GetRenderWindow(), png);
 }
