@@ -125,7 +125,8 @@ Place place_of(const Vec2& p, const Input& in, const Rules& r) {
   return best;
 }
 
-// Specimen points that can hold a crack: not in the layers, nor within layer_margin of them.
+// Specimen points that can hold a crack: not in the layers, nor within layer_margin of them or
+// of a loaded edge.
 std::vector<char> eligible_points(const Input& in, const Rules& r) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t i = 0; i < in.x.size(); ++i)
@@ -137,6 +138,12 @@ std::vector<char> eligible_points(const Input& in, const Rules& r) {
   for (std::size_t i = 0; i < in.x.size(); ++i)
     ok[i] = (in.region.empty() || in.region[i] == 1) && in.x[i].y() > lo + margin &&
             in.x[i].y() < hi - margin;
+  // The loaded row sits half a cell inside the outline, and a point a horizon from that row
+  // still holds a bond to it: a horizon plus a cell from the outline.
+  const double edge_margin = r.layer_margin * in.horizon + in.dx;
+  for (std::size_t i = 0; i < in.x.size(); ++i)
+    for (const auto& e : in.loaded_edges)
+      if (ok[i] && segment_distance(in.x[i], e[0], e[1]) < edge_margin) ok[i] = 0;
   return ok;
 }
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct Input {
   double dx = 0, horizon = 0;  // m
   std::vector<Flaw> flaws;
   std::vector<FrameDamage> frames;  // increasing step; the first is the reference (step 0)
+  // Segments of the outline that carry an edge traction (traction loading): the loaded
+  // boundary there, left out of initiation and cracks like the displacement layers.
+  std::vector<std::array<Vec2, 2>> loaded_edges;
   double peak_stress_MPa = 0;       // the peak of |axial stress| over the run, MPa
   // The first step at which any bond broke, anywhere (response.csv's broken_bonds), if known.
   std::optional<int> first_break_step;
@@ -46,7 +50,7 @@ struct Rules {
   double tip_radius = 2.0;     // horizons: a point this close to a flaw tip is at the tip
   double flaw_radius = 2.0;    // horizons: this close to a flaw's outline is on the flaw
   double flaw_core = 1.5;      // dx: points this close to a flaw's outline are the flaw itself
-  double layer_margin = 1.0;   // horizons of rows next to the loaded layers left out
+  double layer_margin = 1.0;   // horizons next to loaded layers or loaded edges left out
   double min_length = 1.0;     // horizons: shorter damaged regions are not cracks
   double coplanar_deg = 20.0;  // initial direction this close to the flaw's own direction
   double axial_deg = 30.0;     // overall direction this close to the load axis (y): wing

@@ -132,6 +132,38 @@ TEST(CrackMetrics, DamageAtTheLayersIsNoInitiation) {
   EXPECT_NEAR(m.initiation->at.x(), 0.0, kDx);
 }
 
+// Traction loading (paper §3): no layers; the whole outline is loaded and its rows break at
+// once. That damage reaches a horizon past the loaded row, and is neither initiation nor a crack.
+TEST(CrackMetrics, DamageAtTractionLoadedEdgesIsNoInitiation) {
+  Input in;
+  in.dx = kDx;
+  in.horizon = 3 * kDx;
+  const int nx = int(std::lround(kW / kDx)), ny = int(std::lround(kH / kDx));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) in.x.emplace_back(-kW / 2 + (i + 0.5) * kDx, -kH / 2 + (j + 0.5) * kDx);
+  in.region.assign(in.x.size(), 1);
+  in.frames.push_back({0, 0.0, std::vector<double>(in.x.size(), 0.0)});
+  in.peak_stress_MPa = 10.0;
+  const Vec2 c[4] = {mm(-20, -40), mm(20, -40), mm(20, 40), mm(-20, 40)};
+  for (int k = 0; k < 4; ++k) in.loaded_edges.push_back({c[k], c[(k + 1) % 4]});
+  in.flaws.push_back(make_flaw({mm(-5.2, -5.2), mm(5.2, 5.2)}));
+  // The edge band and every point whose bonds reach it: 3.5 mm deep.
+  FrameDamage edges{100, -10.0, std::vector<double>(in.x.size(), 0.0)};
+  for (std::size_t i = 0; i < in.x.size(); ++i)
+    if (std::min(kW / 2 - std::abs(in.x[i].x()), kH / 2 - std::abs(in.x[i].y())) < 3.6 * kDx)
+      edges.damage[i] = 1.0;
+  in.frames.push_back(edges);
+  FrameDamage tip = frame(in, 200, -10.0, {{mm(5.2, 5.2), mm(5.2, 25)}});
+  for (std::size_t i = 0; i < in.x.size(); ++i) tip.damage[i] = std::max(tip.damage[i], edges.damage[i]);
+  in.frames.push_back(tip);
+  const Metrics m = compute_metrics(in);
+  ASSERT_TRUE(m.initiation);
+  EXPECT_EQ(m.initiation->step, 200);
+  EXPECT_EQ(m.initiation->site, Site::Tip);
+  EXPECT_EQ(m.initiation->flaw, 0);
+  EXPECT_EQ(m.cracks.size(), 1u);
+}
+
 TEST(CrackMetrics, JsonHasTheDocumentedKeys) {
   Input in = lattice();
   in.flaws.push_back(make_flaw({mm(-5.2, -5.2), mm(5.2, 5.2)}));

@@ -47,3 +47,17 @@ assert all(c["flaw"] in (None, 0) for c in j["cracks"]), [c["flaw"] for c in j["
 assert j["coalescence"] == [], j["coalescence"]
 print("ok: a flaw with width is one flaw")
 PY
+
+# Tractions (paper §3) break the loaded edge rows in the first frame. That is the load, not
+# initiation: the first crack is at the flaw's tip, frames later (it was "body" at step 100).
+"$pdpipe" run "$src/cases/paper/3-biaxial.toml" -o "$work/biaxial" --no-render --quiet \
+  --set specimen.width=0.1 --set specimen.height=0.1 --set solver.steps=1000
+"$pdpipe" metrics "$work/biaxial" > /dev/null
+python3 - "$work/biaxial/metrics.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+i = j["initiation"]
+assert i is not None and i["site"] == "tip" and i["flaw"] == 0 and i["step"] > 100, i
+assert all(c["origin"] == "tip" for c in j["cracks"]), [c["origin"] for c in j["cracks"]]
+print("ok: traction-loaded edges are no initiation")
+PY
