@@ -43,6 +43,13 @@ if(PDP_FUZZ)
 endif()
 
 find_package(OpenMP REQUIRED)
+# Domain decomposition over MPI ranks (docs/mpi.md): on when MPI is found. The binary still
+# runs serially without mpirun; off, core/comm_serial.cpp stands in for MPI.
+find_package(MPI COMPONENTS CXX)
+option(PDP_MPI "Build the MPI strip decomposition (mpirun -np N pdpipe run CASE)" ${MPI_CXX_FOUND})
+if(PDP_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "PDP_MPI is on but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(fmt REQUIRED)

@@ -6,6 +6,7 @@
 #include <vtkNew.h>
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <algorithm>
@@ -50,10 +51,19 @@ std::vector<FrameEntry> read_series(const fs::path& rundir) {
 
 vtkSmartPointer<vtkUnstructuredGrid> read_frame(const fs::path& vtu) {
   require_file(vtu);
-  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-  reader->SetFileName(vtu.c_str());
-  reader->Update();
-  vtkSmartPointer<vtkUnstructuredGrid> grid = reader->GetOutput();
+  // A run over several MPI ranks writes its frames as .pvtu, one piece per rank.
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  if (vtu.extension() == ".pvtu") {
+    auto reader = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
+    reader->SetFileName(vtu.c_str());
+    reader->Update();
+    grid = reader->GetOutput();
+  } else {
+    auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    reader->SetFileName(vtu.c_str());
+    reader->Update();
+    grid = reader->GetOutput();
+  }
   if (!grid || grid->GetNumberOfPoints() == 0)
     throw std::runtime_error("frame has no points: " + vtu.string());
   // The run's labels live in run.json, beside frames/ (frames carry numbers only, for readers

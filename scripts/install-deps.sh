@@ -11,6 +11,7 @@ packages=(
   xvfb xauth       # off-screen renders: Debian's VTK is X11/GLX only
   paraview         # the ParaView state checks (pvpython comes from python3-paraview, unpacked)
   python3-meshio   # the run-folder test reads frames with meshio (a second, independent reader)
+  libopenmpi-dev openmpi-bin  # mpirun -np N pdpipe run (docs/mpi.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 // pdpipe: bond-based peridynamics for rock-like materials, from case file to images.
 #include <cstdlib>
+#include <stdexcept>
 #include <iostream>
 #include <map>
 
@@ -9,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/version.hpp"
+#include "core/comm.hpp"
 #include "io/case_schema.hpp"
 #include "pipeline/image_diff.hpp"
 #include "pipeline/pipeline.hpp"
@@ -40,10 +42,22 @@ void set_runtime_defaults(char** argv) {
   if (changed) execv("/proc/self/exe", argv);  // returns only on failure: run as we are
 }
 
+// MPI for the whole of main when mpirun started this process (core/comm.hpp), else nothing.
+struct MpiSession {
+  bool on;
+  MpiSession(int& argc, char**& argv) : on(pdp::comm::init(argc, argv)) {}
+  ~MpiSession() {
+    if (on) pdp::comm::finalize();
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   set_runtime_defaults(argv);
+  const MpiSession mpi(argc, argv);
   using namespace pdp::app;
   CLI::App app{"pdpipe: crack growth in rock-like materials with bond-based peridynamics"};
   app.require_subcommand(1);
@@ -293,6 +307,9 @@ int main(int argc, char** argv) {
                                    : 0;
   if (threads > 0) omp_set_num_threads(threads);
   try {
+    if (pdp::comm::size() > 1 && !*run_cmd)
+      throw std::runtime_error("only `pdpipe run` runs over several MPI ranks; run this command "
+                               "without mpirun");
     if (*run_cmd) return run_command(run);
     if (*keys_cmd) {
       std::cout << (keys_markdown ? pdp::keys_markdown() : pdp::keys_text());
@@ -331,6 +348,10 @@ int main(int argc, char** argv) {
       pdp::pipeline::compare_runs(compare_dirs, compare_out);
     }
   } catch (const std::exception& e) {
+    // Under mpirun the other ranks may wait in a collective: stop them all.
+    if (pdp::comm::size() > 1)
+      pdp::comm::abort_all(
+          "pdpipe: rank " + std::to_string(pdp::comm::rank()) + ": " + e.what(), 2);
     std::cerr << "pdpipe: " << e.what() << "\n";
     return 2;
   }

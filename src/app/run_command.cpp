@@ -4,6 +4,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/version.hpp"
+#include "core/comm.hpp"
 #include "core/errors.hpp"
 #include "core/kind_names.hpp"
 #include "io/atomic_file.hpp"
@@ -56,7 +58,22 @@ std::string file_text(const fs::path& file) {
 }
 
 CheckpointHeader checkpoint_header(const Simulation& sim, const std::string& case_hash) {
-  return {pdpipe_version(), case_hash, sim.body().n(), sim.body().bond_slots(), sim.step()};
+  const Strip& s = sim.body().strip;
+  return {pdpipe_version(), case_hash, sim.body().n(), sim.body().bond_slots(), sim.step(),
+          s.rank, s.ranks};
+}
+
+// Resuming on another number of MPI ranks than wrote the checkpoints: say how many did.
+void check_checkpoint_exists(const fs::path& dir, const fs::path& mine, int ranks) {
+  if (fs::exists(mine)) return;
+  int written = 0;  // checkpoints of a run over several ranks
+  for (int r = 0; fs::exists(dir / rf::checkpoint_name(r, 2)); ++r) written = r + 1;
+  if (written > 0 || (ranks > 1 && fs::exists(dir / rf::kCheckpoint)))
+    throw std::runtime_error(fmt::format(
+        "{}: the run's checkpoints were written by {} MPI rank(s), and this run has {}; "
+        "resume it on {} ({})",
+        dir.string(), written > 0 ? written : 1, ranks, written > 0 ? written : 1,
+        written > 1 ? fmt::format("mpirun -np {}", written) : "without mpirun"));
 }
 
 }  // namespace
@@ -90,7 +107,8 @@ int run_command(const RunArgs& args) {
       throw std::runtime_error("--default runs the built-in case: give it no CASE file");
     kase = args.case_file.empty() ? default_case(args.sets) : load_case(args.case_file, args.sets);
     dir = args.out.empty() ? fs::path("runs") / kase.name : args.out;
-    claim_output_folder(dir, args.force);
+    if (comm::rank() == 0) claim_output_folder(dir, args.force);
+    comm::barrier();  // the folder is claimed before any rank writes into it
   }
   kase.perturbation = args.perturbation;
   const RunResult result = execute_run(kase, dir, args);
@@ -99,7 +117,12 @@ int run_command(const RunArgs& args) {
 
 RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const auto t_setup = clock::now();
-  for (const auto& w : case_warnings(kase)) std::cerr << "pdpipe: warning: " << w << "\n";
+  // Under mpirun: rank 0 leads (the run folder's shared files, progress); every rank computes
+  // and writes its strip (core/strip.hpp, docs/mpi.md).
+  const int rank = comm::rank(), ranks = comm::size();
+  const bool lead = rank == 0;
+  if (lead)
+    for (const auto& w : case_warnings(kase)) std::cerr << "pdpipe: warning: " << w << "\n";
   const int threads = omp_get_max_threads();
 
   MemoryEstimate memory;
@@ -110,6 +133,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   if (kase.solver.kind == SolverKind::Explicit && kase.solver.dt == 0.0)
     kase.solver.dt = 0.8 * ExplicitIntegrator::stable_dt(body, kase.material.density);
   const std::int64_t points = body.points(), bonds = body.bonds(), prebroken = body.prebroken;
+  if (ranks > 1) body = cut_strip(body, rank, ranks);  // every rank built the whole body
 
   std::unique_ptr<Simulation> sim;
   try {
@@ -118,15 +142,18 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     throw case_file_error(kase, e);
   }
 
-  const fs::path checkpoint = dir / rf::kCheckpoint;
+  const fs::path checkpoint = dir / rf::checkpoint_name(rank, ranks);
   std::string case_hash;
   std::vector<StepRecord> rows;
-  PvdSeries series(dir);
-  auto response = [&] {
+  PvdSeries series(dir, ranks > 1);
+  // The lead's alone: other ranks keep none.
+  auto response = [&]() -> std::optional<ResponseLog> {
     if (args.resume) {
       case_hash = rf::text_hash(file_text(dir / rf::kCase));
+      check_checkpoint_exists(dir, checkpoint, ranks);
       read_checkpoint_file(checkpoint, checkpoint_header(*sim, case_hash),
                            [&](std::istream& in) { sim->read_checkpoint(in); });
+      if (!lead) return std::nullopt;
       series.reload(sim->step());
       return ResponseLog::resume(dir / rf::kResponse, sim->step(), &rows);
     }
@@ -134,6 +161,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
       kase.specimen.geo = fs::absolute(kase.source.parent_path() / kase.specimen.geo).string();
     const std::string case_text = to_toml(kase);
     case_hash = rf::text_hash(case_text);
+    if (!lead) return std::nullopt;
     fs::create_directories(dir / rf::kFrames);
     // The marker first: from here on --force may replace the folder, and only from here on.
     rf::RunIdentity id;
@@ -162,15 +190,29 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     const auto obs = sim->observe(out.has(OutputField::Damage), out.has(OutputField::BondDamage),
                                   out.has(OutputField::StrainEnergyDensity));
     const FrameInfo info{rec.step, rec.time, rec.axial_stress * 1e-6, rec.axial_strain};
-    write_frame(dir / rf::frame_name(rec.step), sim->body(), sim->fields(), obs,
-                FrameContent{out.has(OutputField::Displacement), false}, info);
-    series.add(rec.time, rec.step);
-    response.flush();
+    const FrameContent content{out.has(OutputField::Displacement), false};
+    if (ranks == 1) {
+      write_frame(dir / rf::frame_name(rec.step), sim->body(), sim->fields(), obs, content, info);
+    } else {  // a piece per rank, then the lead lists them once all are written
+      write_frame(dir / rf::piece_name(rec.step, rank), sim->body(), sim->fields(), obs, content,
+                  info);
+      comm::barrier();
+      if (lead) {
+        std::vector<std::string> pieces;
+        for (int r = 0; r < ranks; ++r)
+          pieces.push_back(fs::path(rf::piece_name(rec.step, r)).filename().string());
+        write_frame_pieces(dir / rf::frame_name(rec.step, true), pieces, obs, content);
+      }
+    }
+    if (lead) {
+      series.add(rec.time, rec.step);
+      response->flush();
+    }
     output_s += seconds_since(t0);
   };
   auto write_checkpoint = [&] {
     const auto t0 = clock::now();
-    response.flush();  // the rows up to the checkpoint's step are on disk before it is
+    if (lead) response->flush();  // the rows up to the checkpoint's step are on disk before it is
     write_checkpoint_file(checkpoint, checkpoint_header(*sim, case_hash),
                           [&](std::ostream& o) { sim->write_checkpoint(o); });
     output_s += seconds_since(t0);
@@ -182,7 +224,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
 
   const int first = sim->step(), last = kase.solver.steps;
   const double checkpoint_every_s = 60 * checkpoint_minutes(args, kase.output.checkpoint_minutes);
-  Progress progress(kase.name, first, last, args.quiet);
+  Progress progress(kase.name, first, last, args.quiet || !lead);
   const auto t_loop = clock::now();
   // The first frame after the start is checkpointed at once (a crash in the first minutes then
   // loses at most one frame interval), and then every checkpoint_every_s.
@@ -193,7 +235,9 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   std::string diverged;
   bool limit_point = false;
   long force_evaluations = 0;
-  sim->set_stop([] { return g_stop_requested.load(); });
+  // Every decision taken from a signal or the clock is taken by all ranks together.
+  const Strip& strip = sim->body().strip;
+  sim->set_stop([&strip] { return comm::any(strip, g_stop_requested.load()); });
   while (!sim->finished()) {
     StepRecord rec;
     try {
@@ -215,7 +259,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     }
     force_evaluations += rec.iterations;
     rows.push_back(rec);
-    response.add(rec);
+    if (lead) response->add(rec);
     progress.update(rec);
     ended = past_failure(rec);
     const bool frame =
@@ -224,22 +268,23 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     if (!ended.empty()) break;
     const bool due =
         (frame && !checkpointed) || seconds_since(last_checkpoint) > checkpoint_every_s;
-    if ((g_stop_requested || due) && !sim->finished()) {
+    const bool stop_now = comm::any(strip, g_stop_requested.load());
+    if ((stop_now || comm::any(strip, due)) && !sim->finished()) {
       write_checkpoint();
       checkpointed = true;
       last_checkpoint = clock::now();
-      if (g_stop_requested) {
+      if (stop_now) {
         stopped = true;
         break;
       }
     }
   }
-  response.flush();
+  if (lead) response->flush();
   if (!rows.empty()) progress.update(rows.back(), true);
   progress.finish();
   const double loop_s = seconds_since(t_loop);
   if (!stopped && diverged.empty() && fs::exists(checkpoint)) fs::remove(checkpoint);
-  if (!ended.empty()) std::cerr << "pdpipe: warning: run ended early: " << ended << "\n";
+  if (!ended.empty() && lead) std::cerr << "pdpipe: warning: run ended early: " << ended << "\n";
 
   const Timings& tm = sim->timings();
   const double solve_s = tm.force_s + tm.update_s;
@@ -250,6 +295,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
                              : ended.empty() ? "finished"
                              : limit_point   ? "ended at a limit point: " + ended
                                              : "ended past failure: " + ended;
+  if (!lead)  // the lead writes the summary, reports a divergence and renders
+    return {stopped, peak.stress_MPa, peak.strain, setup_s + loop_s, points, bonds};
   nlohmann::ordered_json j;
   j["format_version"] = rf::kVersion;
   j["case"] = kase.name;
@@ -262,7 +309,8 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["prebroken_bonds"] = prebroken;
   j["steps"] = sim->step();
   j["force_evaluations"] = force_evaluations;
-  j["threads"] = threads;
+  j["ranks"] = ranks;
+  j["threads"] = threads;  // per rank
   j["wall_s"] = setup_s + loop_s;
   j["bond_updates_per_s"] = solve_s > 0 ? double(bonds) * force_evaluations / solve_s : 0.0;
   j["timing_s"] = {{"setup", setup_s}, {"force", tm.force_s}, {"update", tm.update_s},

@@ -20,6 +20,7 @@
 #include "core/case.hpp"
 #include "core/grid_bonds.hpp"
 #include "core/stencil.hpp"
+#include "core/strip.hpp"
 
 namespace pdp {
 
@@ -64,12 +65,24 @@ struct Body {
   std::int64_t prebroken = 0;          // directed bonds cut by flaws at the start
   // The outline's bounding box (xmin, xmax, ymin, ymax), m: the extents loads measure by.
   std::array<double, 4> outline_box{};
+  // Which rows of the whole lattice this body holds (core/strip.hpp): the whole body by
+  // default, a rank's strip with its halo under MPI.
+  Strip strip;
 
   bool is_mesh() const { return csr.has_value(); }
   std::int64_t n() const { return std::int64_t(x.size()); }
   bool present(std::int64_t i) const { return region[i] != kAbsent; }
-  std::int64_t points() const;
-  std::int64_t bonds() const;  // directed family entries between present points
+  // The cells this body computes, [interior_begin(), interior_end()): on the uniform grid the
+  // rows inside the padding (on a strip: the rank's own rows; its halo is the padding), on a
+  // mesh every point. The padding of a whole body is absent, so loops over these cells sum the
+  // same as loops over all; loops that walk bonds must stay inside them (a halo row's
+  // neighbours lie beyond the strip).
+  std::int64_t interior_begin() const { return csr ? 0 : std::int64_t(lattice.pad) * lattice.nx; }
+  std::int64_t interior_end() const {
+    return csr ? n() : std::int64_t(lattice.ny - lattice.pad) * lattice.nx;
+  }
+  std::int64_t points() const;  // present points of the interior
+  std::int64_t bonds() const;  // directed family entries of the interior's present points
   // Bond numbers in use, b in [0, bond_slots()): K * n on the uniform grid (absent cells
   // included), the CSR length on a mesh. Histories and checkpoints are sized by it.
   std::int64_t bond_slots() const {

@@ -40,6 +40,8 @@ void write_checkpoint_file(const fs::path& file, const CheckpointHeader& h,
   j["points"] = h.points;
   j["bonds"] = h.bonds;
   j["step"] = h.step;
+  j["rank"] = h.rank;
+  j["ranks"] = h.ranks;
   const std::string header = j.dump();
   write_atomic_with(file, [&](const fs::path& temp) {
     FdOutBuf buf(temp, file);
@@ -86,6 +88,8 @@ CheckpointHeader read_checkpoint_file(const fs::path& file, const CheckpointHead
     h.points = j.at("points").get<std::int64_t>();
     h.bonds = j.at("bonds").get<std::int64_t>();
     h.step = j.at("step").get<int>();
+    h.rank = j.value("rank", 0);  // absent before MPI runs: serial
+    h.ranks = j.value("ranks", 1);
   } catch (const nlohmann::json::exception&) {
     throw std::runtime_error(name + ": checkpoint header is corrupted");
   }
@@ -94,6 +98,12 @@ CheckpointHeader read_checkpoint_file(const fs::path& file, const CheckpointHead
         "{}: case.toml was changed after this checkpoint was written (case hash {}, checkpoint "
         "{}); restore it to resume, or start a new run",
         name, expected.case_hash, h.case_hash));
+  if (h.ranks != expected.ranks || h.rank != expected.rank)
+    throw std::runtime_error(fmt::format(
+        "{}: the checkpoint is rank {}'s of a run over {} MPI ranks, resumed as rank {} of {}; "
+        "resume it on {} ranks ({})",
+        name, h.rank, h.ranks, expected.rank, expected.ranks, h.ranks,
+        h.ranks == 1 ? "without mpirun" : fmt::format("mpirun -np {}", h.ranks)));
   if (h.points != expected.points || h.bonds != expected.bonds)
     throw std::runtime_error(fmt::format(
         "{}: the checkpoint holds {} points and {} bonds, the case builds {} and {} (a different "

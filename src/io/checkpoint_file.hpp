@@ -1,9 +1,9 @@
 // checkpoint.bin (docs/run-folder.md): the solver state of a run, for `pdpipe run --resume`.
 //   magic "PDPCKPT\n" (8 bytes), format version (uint32), header length (uint32), header (JSON:
-//   pdpipe version, case hash, points, bonds, step), payload (Simulation::write_checkpoint),
+//   pdpipe version, case hash, points, bonds, step, rank, ranks), payload (Simulation::write_checkpoint),
 //   payload length (uint64), CRC-32 of the payload (uint32); integers little-endian.
 // A reader refuses a file of another format version, of another case.toml (hash), of another
-// body (points, bonds) and one whose payload does not match its length or CRC.
+// MPI rank or number of ranks, of another body (points, bonds) and one whose payload does not match its length or CRC.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +21,7 @@ struct CheckpointHeader {
   std::string case_hash;               // run_format::text_hash of case.toml
   std::int64_t points = 0, bonds = 0;  // stored (Body::n(), Body::bond_slots())
   int step = 0;
+  int rank = 0, ranks = 1;  // the MPI rank that wrote it, of how many (a strip each)
 };
 
 // Writes the checkpoint atomically (atomic_file.hpp): payload(out) streams the state.

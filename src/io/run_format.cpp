@@ -18,10 +18,21 @@ namespace pdp::run_format {
 
 namespace fs = std::filesystem;
 
-std::string frame_name(int step) { return fmt::format("{}/frame_{:06d}.vtu", kFrames, step); }
+std::string frame_name(int step, bool pieces) {
+  return fmt::format("{}/frame_{:06d}.{}", kFrames, step, pieces ? "pvtu" : "vtu");
+}
+
+std::string checkpoint_name(int rank, int ranks) {
+  return ranks == 1 ? std::string(kCheckpoint) : fmt::format("checkpoint_r{}.bin", rank);
+}
+
+std::string piece_name(int step, int rank) {
+  return fmt::format("{}/frame_{:06d}_p{}.vtu", kFrames, step, rank);
+}
 
 int frame_step(std::string_view file) {
-  const std::string_view prefix = "frames/frame_", suffix = ".vtu";
+  const std::string_view prefix = "frames/frame_";
+  const std::string_view suffix = file.ends_with(".pvtu") ? ".pvtu" : ".vtu";
   if (file.size() <= prefix.size() + suffix.size() || !file.starts_with(prefix) ||
       !file.ends_with(suffix))
     return -1;

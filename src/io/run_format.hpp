@@ -25,6 +25,8 @@ inline constexpr char kResponse[] = "response.csv";
 inline constexpr char kSummary[] = "summary.json";
 inline constexpr char kFlaws[] = "flaws.vtp";
 inline constexpr char kCheckpoint[] = "checkpoint.bin";
+// kCheckpoint on one rank; "checkpoint_rR.bin" for rank R of a run over several MPI ranks.
+std::string checkpoint_name(int rank, int ranks);
 inline constexpr char kFrames[] = "frames";
 inline constexpr char kImages[] = "images";
 
@@ -35,8 +37,11 @@ inline constexpr std::array<const char*, 8> kResponseColumns = {
     "step",         "time",    "axial_strain", "axial_stress_MPa",
     "broken_bonds", "damping", "residual",     "iterations"};
 
-std::string frame_name(int step);  // "frames/frame_NNNNNN.vtu"
-// The step of a frame_name, or -1 when `file` is not one.
+// "frames/frame_NNNNNN.vtu"; a run over several MPI ranks (pieces) writes
+// "frames/frame_NNNNNN.pvtu", listing one piece per rank, piece_name(step, rank).
+std::string frame_name(int step, bool pieces = false);
+std::string piece_name(int step, int rank);  // "frames/frame_NNNNNN_pR.vtu"
+// The step of a frame_name (either kind), or -1 when `file` is not one (a piece is not).
 int frame_step(std::string_view file);
 
 // run.json: the identity of the run, written when the folder is made.

@@ -10,6 +10,8 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <fmt/format.h>
+
 #include "io/atomic_file.hpp"
 #include "io/run_format.hpp"
 #include "io/vtk_xml_file.hpp"
@@ -29,7 +31,7 @@ void add_field(vtkFieldData* fd, const char* name, double v) {
 void write_frame(const std::filesystem::path& file, const Body& body, const Fields& f,
                  const PointObservables& obs, FrameContent content, const FrameInfo& info) {
   std::vector<std::int64_t> ids;
-  for (std::int64_t i = 0; i < body.n(); ++i)
+  for (std::int64_t i = body.interior_begin(); i < body.interior_end(); ++i)
     if (body.present(i)) ids.push_back(i);
   const vtkIdType np = vtkIdType(ids.size());
 
@@ -89,8 +91,34 @@ void write_frame(const std::filesystem::path& file, const Body& body, const Fiel
   write_vtk_xml_atomic(file, *w);
 }
 
+void write_frame_pieces(const std::filesystem::path& file, const std::vector<std::string>& pieces,
+                        const PointObservables& obs, FrameContent content) {
+  std::string x =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" "
+      "byte_order=\"LittleEndian\" header_type=\"UInt32\">\n  <PUnstructuredGrid "
+      "GhostLevel=\"0\">\n    <PPointData>\n";
+  auto array = [&](const char* type, const char* name, int components) {
+    x += fmt::format("      <PDataArray type=\"{}\" Name=\"{}\"", type, name);
+    if (components > 1) x += fmt::format(" NumberOfComponents=\"{}\"", components);
+    x += "/>\n";
+  };
+  // write_frame's arrays, in its order.
+  if (!obs.damage.empty()) array("Float64", "damage", 1);
+  if (!obs.bond_damage.empty()) array("Float64", "bond_damage", 1);
+  if (!obs.energy.empty()) array("Float64", "strain_energy_density", 1);
+  if (content.volume) array("Float64", "volume", 1);
+  if (content.displacement) array("Float64", "displacement", 3);
+  array("Int32", "region", 1);
+  x += "    </PPointData>\n    <PPoints>\n      <PDataArray type=\"Float64\" "
+       "NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (const auto& p : pieces) x += fmt::format("    <Piece Source=\"{}\"/>\n", p);
+  x += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  std::filesystem::create_directories(file.parent_path());
+  write_file_atomic(file, x);
+}
+
 void PvdSeries::add(double time, int step) {
-  entries_.push_back({time, run_format::frame_name(step), step});
+  entries_.push_back({time, run_format::frame_name(step, pieces_), step});
   write_file_atomic(dir_ / run_format::kSeries, run_format::series_pvd(entries_));
 }
 

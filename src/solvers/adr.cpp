@@ -5,6 +5,7 @@
 #include <numbers>
 #include <ostream>
 
+#include "core/comm.hpp"
 #include "solvers/integrator.hpp"
 #include "solvers/residual.hpp"
 
@@ -75,13 +76,9 @@ IterationStats AdrIntegrator::iterate(Fields& f, ForceModel& forces) {
     res[r] = c;
     ref[r] = d;
   }
-  double sn = 0, sd = 0, sr = 0, sf = 0;
-  for (std::int64_t r = 0; r < blocks; ++r) {
-    sn += num[r];
-    sd += den[r];
-    sr += res[r];
-    sf += ref[r];
-  }
+  double sums[4];  // over the strips too, in block order (core/comm.hpp)
+  comm::block_sums(body_, {&num, &den, &res, &ref}, sums);
+  const double sn = sums[0], sd = sums[1], sr = sums[2], sf = sums[3];
   double cn = 0;
   if (!first_ && sd > 0 && sn > 0) cn = std::min(2.0 * std::sqrt(sn / sd), kMaxDamping);
   damping_ = cn;

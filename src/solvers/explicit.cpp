@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/comm.hpp"
 #include "solvers/integrator.hpp"
 
 namespace pdp {
@@ -11,15 +12,15 @@ ExplicitIntegrator::ExplicitIntegrator(const Body& body, const Load& load, doubl
     : body_(body), load_(load), inv_rho_(1.0 / density), dt_(dt) {}
 
 double ExplicitIntegrator::stable_dt(const Body& body, double density) {
-  const std::int64_t n = body.n();
   double worst = 0;
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t i = body.interior_begin(); i < body.interior_end(); ++i) {
     if (!body.present(i)) continue;
     double sum = 0;
     body.for_each_bond(i, [&](std::int64_t, std::int64_t, double, double, double len, double,
                               double coef) { sum += body.c * coef / len; });
     worst = std::max(worst, sum);
   }
+  worst = -comm::min(body.strip, -worst);  // over the strips: exact in any order
   return worst > 0 ? std::sqrt(2.0 * density / worst) : std::numeric_limits<double>::infinity();
 }
 

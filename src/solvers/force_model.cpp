@@ -3,6 +3,7 @@
 #include <istream>
 #include <ostream>
 
+#include "core/comm.hpp"
 #include "materials/pmb.hpp"
 #include "materials/rock.hpp"
 #include "solvers/force_loop.hpp"
@@ -18,8 +19,16 @@ class BondForces final : public ForceModel {
     if constexpr (Law::kHasHistory)
       hist_.assign(std::size_t(body.bond_slots()), typename Law::History{});
   }
-  std::int64_t compute(Fields& f) override { return internal_forces(body_, law_, hist_, f); }
-  std::int64_t trial(Fields& f) override { return internal_forces<false>(body_, law_, hist_, f); }
+  // On a strip the halo's displacements are fetched first and the break counts summed over
+  // the strips (core/comm.hpp); on one rank both are nothing.
+  std::int64_t compute(Fields& f) override {
+    comm::exchange_halo(body_, f.ux, f.uy);
+    return comm::sum(body_.strip, internal_forces(body_, law_, hist_, f));
+  }
+  std::int64_t trial(Fields& f) override {
+    comm::exchange_halo(body_, f.ux, f.uy);
+    return comm::sum(body_.strip, internal_forces<false>(body_, law_, hist_, f));
+  }
   void tangent(const Fields& f, const std::vector<double>& vx, const std::vector<double>& vy,
                std::vector<double>& jx, std::vector<double>& jy) const override {
     tangent_product(body_, law_, hist_, f, vx, vy, jx, jy);

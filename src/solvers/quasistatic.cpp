@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/comm.hpp"
 #include "solvers/integrator.hpp"
 #include "solvers/residual.hpp"
 
@@ -52,7 +53,7 @@ QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const L
       uyp_(body.n(), 0.0),
       fpx_(body.n(), 0.0),
       fpy_(body.n(), 0.0) {
-  intact_ = body.bonds() - body.prebroken;
+  intact_ = comm::sum(body.strip, body.bonds()) - body.prebroken;  // prebroken: the whole body's
   if (kase.solver.inner == InnerSolver::Newton) nk_ = std::make_unique<NewtonKrylov>(body, load);
   h_ = std::copysign(std::min(max_inc_, std::abs(end_)), end_);
 }
@@ -135,8 +136,9 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
     }
     num[r] = a, den[r] = b, res[r] = c, ref[r] = d;
   }
-  double sn = 0, sd = 0, sr = 0, sf = 0;
-  for (std::int64_t r = 0; r < blocks; ++r) sn += num[r], sd += den[r], sr += res[r], sf += ref[r];
+  double sums[4];  // over the strips too, in block order (core/comm.hpp)
+  comm::block_sums(body_, {&num, &den, &res, &ref}, sums);
+  const double sn = sums[0], sd = sums[1], sr = sums[2], sf = sums[3];
   const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
   if (residual < tol_ || (sr == 0.0)) return residual;  // converged: leave u as evaluated
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/comm.hpp"
 #include "core/errors.hpp"
 #include "solvers/run.hpp"
 
@@ -56,6 +57,12 @@ Simulation::Simulation(Case kase, Body body)
     apply_load(0);
     explicit_->start(fields_, *forces_);
   } else if (case_.solver.kind == SolverKind::Quasistatic) {
+    // Newton's Krylov vectors, dot products and preconditioner span the whole body: not split
+    // over strips yet (docs/mpi.md).
+    if (body_.strip.split() && case_.solver.inner == InnerSolver::Newton)
+      throw CaseError("solver.inner",
+                      "solver.inner = \"newton\" runs on one MPI rank only; under mpirun -np > 1 "
+                      "use solver.inner = \"adr\" (or run without mpirun)");
     qs_.emplace(case_, body_, *load_);
   } else {
     adr_.emplace(body_, *load_, case_.solver.dt);
@@ -132,6 +139,8 @@ StepRecord Simulation::advance() {
                                 "loading.rate, or raise solver.iterations_per_step",
                                 n));
   step_ = n;
+  // The halo as of the step's end, for the observables and the checkpoint of a strip.
+  comm::exchange_halo(body_, fields_.ux, fields_.uy);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   timings_.force_s += force_s;
   timings_.update_s += total - force_s;

@@ -1,0 +1,34 @@
+// Domain decomposition of the uniform lattice into strips of rows, one per MPI rank
+// (docs/mpi.md). A rank's Body is its strip: the rows it owns plus, above and below, a halo as
+// deep as the lattice's padding (the stencil's reach, one horizon: pad = reach cells), so
+// that the force loop, which walks the rows inside the padding, computes exactly the owned
+// rows and reads the halo for their neighbours. Every owned value (positions, volumes,
+// surface-corrected coefficients, flaw cuts) is cut from the whole body, so a strip holds
+// bitwise the numbers the serial body holds there.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pdp {
+
+struct Body;
+
+struct Strip {
+  int rank = 0, ranks = 1;
+  int row0 = 0;         // the whole lattice's row of this body's row 0
+  int whole_rows = 0;   // the whole lattice's ny (0: this body is the whole body)
+  int halo = 0;         // rows exchanged on each side (= lattice.pad)
+  bool split() const { return ranks > 1; }
+};
+
+// The first owned row of every rank and, last, the end of the interior: ranks + 1 rows of the
+// whole lattice, splitting its interior rows [pad, ny - pad) as evenly as whole rows allow.
+std::vector<int> strip_bounds(int ny, int pad, int ranks);
+
+// Rank `rank`'s strip of a whole uniform-grid body cut into `ranks`. Throws std::runtime_error
+// for a mesh body and when a strip would own fewer rows than its halo (each halo then comes
+// from the neighbouring strip alone). `prebroken` stays the whole body's count.
+Body cut_strip(const Body& whole, int rank, int ranks);
+
+}  // namespace pdp
