@@ -61,6 +61,16 @@ add_test(NAME cli_openmp_passive_wait COMMAND bash -c
 add_test(NAME cli_case_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_case_cli.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_case_input PROPERTIES TIMEOUT 300)
+# mpirun -np 1, 2, 3 against the serial run, resume and refusals (docs/mpi.md); only in an MPI
+# build (PDP_MPI): without it there is nothing to launch, and the test is not registered.
+if(PDP_MPI)
+  foreach(part bitwise resume)
+    add_test(NAME mpi_${part}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_mpi.sh ${MPIEXEC_EXECUTABLE}
+        $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR} ${part})
+    set_tests_properties(mpi_${part} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
 add_test(NAME case_key_reference
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_key_reference.sh $<TARGET_FILE:pdpipe> ${PROJECT_SOURCE_DIR})
 

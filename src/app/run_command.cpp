@@ -124,6 +124,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   if (lead)
     for (const auto& w : case_warnings(kase)) std::cerr << "pdpipe: warning: " << w << "\n";
   const int threads = omp_get_max_threads();
+  if (ranks > 1) require_uniform_grid(kase.grid.kind == GridKind::Mesh);
 
   MemoryEstimate memory;
   auto [geo, body] = build_case_body(kase, [&](const CaseGeometry& g) {
@@ -313,8 +314,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["threads"] = threads;  // per rank
   j["wall_s"] = setup_s + loop_s;
   j["bond_updates_per_s"] = solve_s > 0 ? double(bonds) * force_evaluations / solve_s : 0.0;
-  j["timing_s"] = {{"setup", setup_s}, {"force", tm.force_s}, {"update", tm.update_s},
-                   {"output", output_s}, {"other", std::max(0.0, loop_s - solve_s - output_s)}};
+  // communication: rank 0's seconds in MPI (mostly within force and update), docs/mpi.md.
+  j["timing_s"] = {{"setup", setup_s},   {"force", tm.force_s},
+                   {"update", tm.update_s}, {"communication", comm::seconds()},
+                   {"output", output_s},  {"other", std::max(0.0, loop_s - solve_s - output_s)}};
   j["memory_estimate_bytes"] = memory.bytes;
   j["bytes_per_point"] = memory.bytes_per_point;
   j["bytes_per_bond"] = memory.bytes_per_bond;
@@ -352,13 +355,15 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   if (!args.quiet)
     std::cerr << fmt::format(
         "pdpipe: {} in {}: {} points, {} bonds, {} steps, {:.3g} bond updates/s on {} threads\n"
-        "  timing: setup {:.2f} s, force {:.2f} s, update {:.2f} s, output {:.2f} s\n",
+        "  timing: setup {:.2f} s, force {:.2f} s, update {:.2f} s, output {:.2f} s{}\n",
         stopped         ? "stopped"
         : ended.empty() ? "finished"
         : limit_point   ? "ended at a limit point"
                         : "ended past failure",
         dir.string(), points, bonds, sim->step(), j["bond_updates_per_s"].get<double>(), threads,
-        setup_s, tm.force_s, tm.update_s, output_s);
+        setup_s, tm.force_s, tm.update_s, output_s,
+        ranks > 1 ? fmt::format(" (communication {:.2f} s of them, {} ranks)", comm::seconds(), ranks)
+                  : "");
   if (!stopped && args.render) {
     const auto t0 = clock::now();
     pipeline::PrivateXServer x;

@@ -31,6 +31,9 @@ int size();       // 1 without MPI
 // ends the run instead of leaving the others waiting in a collective.
 [[noreturn]] void abort_all(const std::string& message, int code);
 void barrier();
+// Wall seconds this process spent in MPI's exchanges and reductions so far (waiting for slower
+// ranks included): the communication share of a run. 0 on one rank.
+double seconds();
 
 namespace detail {  // the MPI side, called only with more than one rank
 void exchange_halo(const Body& body, std::vector<double>& a, std::vector<double>& b);

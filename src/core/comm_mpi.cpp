@@ -10,6 +10,16 @@
 namespace pdp::comm {
 
 namespace {
+// The clock of seconds(): as process-wide as MPI_COMM_WORLD, which it times; only the main
+// thread calls MPI (MPI_THREAD_FUNNELED), so it needs no lock.
+double g_seconds = 0;
+
+// Adds the wall time of its scope to g_seconds.
+struct Clocked {
+  double t0 = MPI_Wtime();
+  ~Clocked() { g_seconds += MPI_Wtime() - t0; }
+};
+
 bool started() {
   int on = 0, off = 0;
   MPI_Initialized(&on);
@@ -62,9 +72,12 @@ void barrier() {
   if (started()) MPI_Barrier(MPI_COMM_WORLD);
 }
 
+double seconds() { return g_seconds; }
+
 namespace detail {
 
 void exchange_halo(const Body& body, std::vector<double>& a, std::vector<double>& b) {
+  const Clocked clock;
   const Strip& s = body.strip;
   const int pad = body.lattice.pad, ny = body.lattice.ny;
   const int count = pad * body.lattice.nx;
@@ -88,6 +101,7 @@ void exchange_halo(const Body& body, std::vector<double>& a, std::vector<double>
 }
 
 void ordered_sums(const std::vector<double>& items, int width, double* totals) {
+  const Clocked clock;
   int ranks = 1, me = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
@@ -111,18 +125,21 @@ void ordered_sums(const std::vector<double>& items, int width, double* totals) {
 }
 
 std::int64_t sum(std::int64_t v) {
+  const Clocked clock;
   std::int64_t t = 0;  // integers: exact in any order
   MPI_Allreduce(&v, &t, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
   return t;
 }
 
 double min(double v) {
+  const Clocked clock;
   double t = 0;  // the minimum is exact in any order
   MPI_Allreduce(&v, &t, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   return t;
 }
 
 bool any(bool v) {
+  const Clocked clock;
   int in = v ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   return out != 0;

@@ -17,6 +17,7 @@ void abort_all(const std::string& message, int code) {
   std::exit(code);
 }
 void barrier() {}
+double seconds() { return 0.0; }
 
 namespace detail {
 namespace {

@@ -24,11 +24,15 @@ std::vector<T> cells(const std::vector<T>& v, std::int64_t begin, std::int64_t e
 }
 }  // namespace
 
-Body cut_strip(const Body& whole, int rank, int ranks) {
-  if (whole.is_mesh())
+void require_uniform_grid(bool mesh) {
+  if (mesh)
     throw std::runtime_error(
         "grid.kind = \"mesh\" runs on one MPI rank only; run it without mpirun (or with -np 1), "
         "or use grid.kind = \"uniform\"");
+}
+
+Body cut_strip(const Body& whole, int rank, int ranks) {
+  require_uniform_grid(whole.is_mesh());
   const Lattice& W = whole.lattice;
   const int pad = W.pad;
   const std::vector<int> bounds = strip_bounds(W.ny, pad, ranks);

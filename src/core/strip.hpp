@@ -26,6 +26,10 @@ struct Strip {
 // whole lattice, splitting its interior rows [pad, ny - pad) as evenly as whole rows allow.
 std::vector<int> strip_bounds(int ny, int pad, int ranks);
 
+// Throws std::runtime_error for a mesh body (grid.kind = "mesh"), which stays on one rank: a
+// run refuses it before building anything.
+void require_uniform_grid(bool mesh);
+
 // Rank `rank`'s strip of a whole uniform-grid body cut into `ranks`. Throws std::runtime_error
 // for a mesh body and when a strip would own fewer rows than its halo (each halo then comes
 // from the neighbouring strip alone). `prebroken` stays the whole body's count.

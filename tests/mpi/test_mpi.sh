@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# `mpirun -np N pdpipe run` end to end (docs/mpi.md): on a small flawed rock case that breaks
+# bonds, N = 1, 2, 3 ranks (3 with 2 OpenMP threads each) give frames (displacement, damage,
+# energy) and response.csv bitwise equal to the serial run, for ADR, the explicit solver and
+# the quasi-static solver with ADR inside; a run stopped under MPI resumes on the same N, and
+# is refused on another; a failure on one rank stops them all; the mesh grid kind and Newton
+# are refused. Registered only when pdpipe is built with MPI (PDP_MPI).
+# Usage: test_mpi.sh MPIEXEC PDPIPE SOURCE_DIR PART, PART "bitwise" (1, 2) or "resume" (3-5):
+# two ctest tests, so that they run side by side.
+set -euo pipefail
+mpiexec=$1
+pdpipe=$2
+src=$3
+part=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+export OMP_NUM_THREADS=1
+# --oversubscribe: more ranks than free cores (CI); --allow-run-as-root: CI runs as root.
+mpi() { local n=$1; shift; "$mpiexec" --oversubscribe --allow-run-as-root -np "$n" "$@"; }
+same() { /usr/bin/python3 "$src/tests/mpi/same_frames.py" "$1" "$2" > /dev/null || fail "$2 differs from $1"
+         cmp -s "$1/response.csv" "$2/response.csv" || fail "$2/response.csv differs from $1's"; }
+run=(run --no-render --quiet)
+
+# The tiny flawed specimen loaded fast: wing cracks start within the 300 steps.
+sed -e 's/ANGLE/45/g' -e 's/^rate = .*/rate = -4e-7/' -e 's/^steps = .*/steps = 300/' \
+    -e 's/^every = .*/every = 100/' "$src/tests/data/tiny-flaw.toml" > "$work/case.toml"
+
+if [ "$part" = bitwise ]; then
+# 1. ADR: serial, then 1, 2 and 3 ranks (hybrid: 3 ranks x 2 threads).
+"$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/serial"
+broken=$(tail -n 1 "$work/serial/response.csv" | cut -d, -f5)
+[ "$broken" -gt 100 ] || fail "the case should break bonds, broke $broken"
+mpi 1 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/np1"
+same "$work/serial" "$work/np1"
+mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/np2"
+same "$work/serial" "$work/np2"
+mpi 3 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/np3" --threads 2
+same "$work/serial" "$work/np3"
+for f in frames/frame_000300.pvtu frames/frame_000300_p0.vtu frames/frame_000300_p2.vtu summary.json; do
+  [ -s "$work/np3/$f" ] || fail "the 3-rank run folder lacks $f"
+done
+grep -q 'file="frames/frame_000300.pvtu"' "$work/np3/series.pvd" || fail "series.pvd does not list the .pvtu frames"
+grep -q '"ranks": 3' "$work/np3/summary.json" || fail "summary.json lacks ranks"
+grep -q '"threads": 2' "$work/np3/summary.json" || fail "summary.json lacks threads"
+# The run-folder readers take .pvtu frames: metrics agree with the serial run's.
+"$pdpipe" metrics "$work/serial" > /dev/null && "$pdpipe" metrics "$work/np3" > /dev/null
+cmp -s "$work/serial/metrics.json" "$work/np3/metrics.json" || fail "metrics of the .pvtu frames differ"
+
+# 2. The explicit solver and the quasi-static solver (ADR inside), 2 and 3 ranks.
+ex=(--set 'solver.kind="explicit"' --set loading.rate=-1e-3 --set output.every=150)
+"$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/ex1" "${ex[@]}"
+mpi 3 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/ex3" "${ex[@]}"
+same "$work/ex1" "$work/ex3"
+qs=(--set 'solver.kind="quasistatic"' --set 'solver.inner="adr"' --set loading.end=-2e-5
+    --set solver.max_increment=5e-6 --set solver.tolerance=1e-3 --set output.every=1)
+"$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/qs1" "${qs[@]}"
+mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/qs2" "${qs[@]}"
+same "$work/qs1" "$work/qs2"
+echo "1 passed, 0 failed"
+exit 0
+fi
+
+# 3. Stopped under MPI (SIGTERM to the ranks), resumed on the same N: as the serial run.
+sed -i -e 's/^steps = .*/steps = 1500/' -e 's/^every = .*/every = 300/' "$work/case.toml"
+"$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/long"
+mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/stopped" &
+launcher=$!
+for _ in $(seq 1 600); do
+  [ -s "$work/stopped/frames/frame_000300.pvtu" ] && break
+  sleep 0.05
+done
+for pid in $(pgrep -P "$launcher"); do kill -TERM "$pid"; done  # this launcher's ranks
+wait "$launcher" || true
+[ -s "$work/stopped/checkpoint_r0.bin" ] && [ -s "$work/stopped/checkpoint_r1.bin" ] ||
+  fail "no per-rank checkpoints after SIGTERM"
+grep -q '"status": "stopped' "$work/stopped/summary.json" || fail "summary does not say stopped"
+cp -r "$work/stopped" "$work/broken"
+# Another number of ranks is refused, naming the one that wrote the checkpoints.
+if "$pdpipe" run --resume "$work/stopped" --no-render --quiet 2> "$work/err.txt"; then
+  fail "a 2-rank checkpoint resumed serially"
+fi
+grep -q "written by 2 MPI rank(s), and this run has 1; resume it on 2 (mpirun -np 2)" "$work/err.txt" ||
+  fail "unclear refusal: $(cat "$work/err.txt")"
+if mpi 3 "$pdpipe" run --resume "$work/stopped" --no-render --quiet 2> "$work/err.txt"; then
+  fail "a 2-rank checkpoint resumed on 3 ranks"
+fi
+grep -q "run over 2 MPI ranks, resumed as rank 0 of 3; resume it on 2 ranks (mpirun -np 2)" "$work/err.txt" ||
+  fail "unclear refusal: $(cat "$work/err.txt")"
+mpi 2 "$pdpipe" run --resume "$work/stopped" --no-render --quiet
+same "$work/long" "$work/stopped"
+[ ! -e "$work/stopped/checkpoint_r0.bin" ] || fail "a finished run kept its checkpoints"
+
+# 4. A failure on one rank (rank 1's checkpoint cut short) stops every rank, with its message.
+head -c 1000 "$work/broken/checkpoint_r1.bin" > "$work/cut.bin" && mv "$work/cut.bin" "$work/broken/checkpoint_r1.bin"
+rc=0
+timeout 120 "$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$pdpipe" run --resume "$work/broken" \
+  --no-render --quiet 2> "$work/err.txt" || rc=$?
+[ "$rc" -ne 0 ] || fail "a run with a broken checkpoint on rank 1 succeeded"
+[ "$rc" -ne 124 ] || fail "a failure on rank 1 left the other rank waiting (timeout)"
+grep -q "pdpipe: rank 1: .*checkpoint_r1.bin: checkpoint is truncated" "$work/err.txt" ||
+  fail "rank 1's message is missing: $(cat "$work/err.txt")"
+
+# 5. Refusals: the mesh grid kind, and Newton, under more than one rank.
+if mpi 2 "$pdpipe" "${run[@]}" "$src/cases/verification/disc-mesh.toml" -o "$work/mesh" 2> "$work/err.txt"; then
+  fail "the mesh grid kind ran on 2 ranks"
+fi
+grep -q 'grid.kind = "mesh" runs on one MPI rank only' "$work/err.txt" || fail "unclear refusal: $(cat "$work/err.txt")"
+if mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/newton" --set 'solver.kind="quasistatic"' \
+    --set loading.end=-2e-5 2> "$work/err.txt"; then
+  fail "Newton ran on 2 ranks"
+fi
+grep -q 'solver.inner = "newton" runs on one MPI rank only' "$work/err.txt" || fail "unclear refusal: $(cat "$work/err.txt")"
+echo "1 passed, 0 failed"
