@@ -292,7 +292,9 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const Peak peak = find_peak(rows, sim->load().sense());
   const std::string status = !diverged.empty() ? "diverged"
                              : stopped
-                                 ? "stopped (resume with: pdpipe run --resume " + dir.string() + ")"
+                                 ? "stopped (resume with: " +
+                                     (ranks > 1 ? fmt::format("mpirun -np {} ", ranks) : "") +
+                                     "pdpipe run --resume " + dir.string() + ")"
                              : ended.empty() ? "finished"
                              : limit_point   ? "ended at a limit point: " + ended
                                              : "ended past failure: " + ended;

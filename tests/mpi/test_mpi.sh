@@ -61,7 +61,7 @@ echo "1 passed, 0 failed"
 exit 0
 fi
 
-# 3. Stopped under MPI (SIGTERM to the ranks), resumed on the same N: as the serial run.
+# 3. Stopped under MPI (SIGTERM to each rank), resumed on the same N: as the serial run.
 sed -i -e 's/^steps = .*/steps = 1500/' -e 's/^every = .*/every = 300/' "$work/case.toml"
 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/long"
 mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/stopped" &
@@ -70,11 +70,14 @@ for _ in $(seq 1 600); do
   [ -s "$work/stopped/frames/frame_000300.pvtu" ] && break
   sleep 0.05
 done
-for pid in $(pgrep -P "$launcher"); do kill -TERM "$pid"; done  # this launcher's ranks
+# The ranks themselves (this launcher's children): mpirun kills its ranks soon after passing a
+# SIGTERM on, and a background job ignores SIGINT (Ctrl-C on mpirun works: it passes it on).
+for pid in $(pgrep -P "$launcher"); do kill -TERM "$pid"; done
 wait "$launcher" || true
 [ -s "$work/stopped/checkpoint_r0.bin" ] && [ -s "$work/stopped/checkpoint_r1.bin" ] ||
-  fail "no per-rank checkpoints after SIGTERM"
-grep -q '"status": "stopped' "$work/stopped/summary.json" || fail "summary does not say stopped"
+  fail "no per-rank checkpoints after SIGTERM: $(ls "$work/stopped"), last row $(tail -n 1 "$work/stopped/response.csv")"
+grep -q '"status": "stopped (resume with: mpirun -np 2 pdpipe run --resume' "$work/stopped/summary.json" ||
+  fail "summary does not say stopped, and how to resume"
 cp -r "$work/stopped" "$work/broken"
 # Another number of ranks is refused, naming the one that wrote the checkpoints.
 if "$pdpipe" run --resume "$work/stopped" --no-render --quiet 2> "$work/err.txt"; then
