@@ -154,7 +154,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
       check_checkpoint_exists(dir, checkpoint, ranks);
       read_checkpoint_file(checkpoint, checkpoint_header(*sim, case_hash),
                            [&](std::istream& in) { sim->read_checkpoint(in); });
-      if (!lead) return std::nullopt;
+      if (!lead) {  // the rows too (a limit point's last frame): the lead rewrites the file
+        rows = read_response_rows(dir / rf::kResponse, sim->step());  // atomically, same rows
+        return std::nullopt;
+      }
       series.reload(sim->step());
       return ResponseLog::resume(dir / rf::kResponse, sim->step(), &rows);
     }
