@@ -1,8 +1,8 @@
 // pdpipe: bond-based peridynamics for rock-like materials, from case file to images.
 #include <cstdlib>
-#include <stdexcept>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 
 #include <omp.h>
 #include <unistd.h>
@@ -308,8 +308,9 @@ int main(int argc, char** argv) {
   if (threads > 0) omp_set_num_threads(threads);
   try {
     if (pdp::comm::size() > 1 && !*run_cmd)
-      throw std::runtime_error("only `pdpipe run` runs over several MPI ranks; run this command "
-                               "without mpirun");
+      throw std::runtime_error(
+          "only `pdpipe run` runs over several MPI ranks; run this command "
+          "without mpirun");
     if (*run_cmd) return run_command(run);
     if (*keys_cmd) {
       std::cout << (keys_markdown ? pdp::keys_markdown() : pdp::keys_text());
@@ -350,8 +351,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Under mpirun the other ranks may wait in a collective: stop them all.
     if (pdp::comm::size() > 1)
-      pdp::comm::abort_all(
-          "pdpipe: rank " + std::to_string(pdp::comm::rank()) + ": " + e.what(), 2);
+      pdp::comm::abort_all("pdpipe: rank " + std::to_string(pdp::comm::rank()) + ": " + e.what(),
+                           2);
     std::cerr << "pdpipe: " << e.what() << "\n";
     return 2;
   }

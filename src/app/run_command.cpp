@@ -59,8 +59,8 @@ std::string file_text(const fs::path& file) {
 
 CheckpointHeader checkpoint_header(const Simulation& sim, const std::string& case_hash) {
   const Strip& s = sim.body().strip;
-  return {pdpipe_version(), case_hash, sim.body().n(), sim.body().bond_slots(), sim.step(),
-          s.rank, s.ranks};
+  return {pdpipe_version(), case_hash, sim.body().n(), sim.body().bond_slots(),
+          sim.step(),       s.rank,    s.ranks};
 }
 
 // Resuming on another number of MPI ranks than wrote the checkpoints: say how many did.
@@ -293,14 +293,14 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   const Timings& tm = sim->timings();
   const double solve_s = tm.force_s + tm.update_s;
   const Peak peak = find_peak(rows, sim->load().sense());
-  const std::string status = !diverged.empty() ? "diverged"
-                             : stopped
-                                 ? "stopped (resume with: " +
-                                     (ranks > 1 ? fmt::format("mpirun -np {} ", ranks) : "") +
-                                     "pdpipe run --resume " + dir.string() + ")"
-                             : ended.empty() ? "finished"
-                             : limit_point   ? "ended at a limit point: " + ended
-                                             : "ended past failure: " + ended;
+  const std::string status =
+      !diverged.empty() ? "diverged"
+      : stopped
+          ? "stopped (resume with: " + (ranks > 1 ? fmt::format("mpirun -np {} ", ranks) : "") +
+                "pdpipe run --resume " + dir.string() + ")"
+      : ended.empty() ? "finished"
+      : limit_point   ? "ended at a limit point: " + ended
+                      : "ended past failure: " + ended;
   if (!lead)  // the lead writes the summary, reports a divergence and renders
     return {stopped, peak.stress_MPa, peak.strain, setup_s + loop_s, points, bonds};
   nlohmann::ordered_json j;
@@ -320,9 +320,9 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["wall_s"] = setup_s + loop_s;
   j["bond_updates_per_s"] = solve_s > 0 ? double(bonds) * force_evaluations / solve_s : 0.0;
   // communication: rank 0's seconds in MPI (mostly within force and update), docs/mpi.md.
-  j["timing_s"] = {{"setup", setup_s},   {"force", tm.force_s},
+  j["timing_s"] = {{"setup", setup_s},      {"force", tm.force_s},
                    {"update", tm.update_s}, {"communication", comm::seconds()},
-                   {"output", output_s},  {"other", std::max(0.0, loop_s - solve_s - output_s)}};
+                   {"output", output_s},    {"other", std::max(0.0, loop_s - solve_s - output_s)}};
   j["memory_estimate_bytes"] = memory.bytes;
   j["bytes_per_point"] = memory.bytes_per_point;
   j["bytes_per_bond"] = memory.bytes_per_bond;
@@ -367,8 +367,9 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
                         : "ended past failure",
         dir.string(), points, bonds, sim->step(), j["bond_updates_per_s"].get<double>(), threads,
         setup_s, tm.force_s, tm.update_s, output_s,
-        ranks > 1 ? fmt::format(" (communication {:.2f} s of them, {} ranks)", comm::seconds(), ranks)
-                  : "");
+        ranks > 1
+            ? fmt::format(" (communication {:.2f} s of them, {} ranks)", comm::seconds(), ranks)
+            : "");
   if (!stopped && args.render) {
     const auto t0 = clock::now();
     pipeline::PrivateXServer x;

@@ -82,7 +82,7 @@ struct Body {
     return csr ? n() : std::int64_t(lattice.ny - lattice.pad) * lattice.nx;
   }
   std::int64_t points() const;  // present points of the interior
-  std::int64_t bonds() const;  // directed family entries of the interior's present points
+  std::int64_t bonds() const;   // directed family entries of the interior's present points
   // Bond numbers in use, b in [0, bond_slots()): K * n on the uniform grid (absent cells
   // included), the CSR length on a mesh. Histories and checkpoints are sized by it.
   std::int64_t bond_slots() const {

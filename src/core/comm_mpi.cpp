@@ -33,8 +33,7 @@ bool built() { return true; }
 bool init(int& argc, char**& argv) {
   // Open MPI's and PMIx's launchers set these; without them the process runs alone, and
   // MPI is not started (a singleton MPI_Init costs time and may look for a daemon).
-  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMIX_RANK") &&
-      !std::getenv("PMI_SIZE"))
+  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMIX_RANK") && !std::getenv("PMI_SIZE"))
     return false;
   int provided = 0;
   // OpenMP threads compute, only the main thread calls MPI.
@@ -81,7 +80,9 @@ void exchange_halo(const Body& body, std::vector<double>& a, std::vector<double>
   const Strip& s = body.strip;
   const int pad = body.lattice.pad, ny = body.lattice.ny;
   const int count = pad * body.lattice.nx;
-  auto row = [&](std::vector<double>& v, int r) { return v.data() + std::int64_t(r) * body.lattice.nx; };
+  auto row = [&](std::vector<double>& v, int r) {
+    return v.data() + std::int64_t(r) * body.lattice.nx;
+  };
   MPI_Request req[8];
   int n = 0;
   std::vector<double>* arrays[2] = {&a, &b};
@@ -93,8 +94,7 @@ void exchange_halo(const Body& body, std::vector<double>& a, std::vector<double>
     }
     if (s.rank + 1 < s.ranks) {
       MPI_Irecv(row(v, ny - pad), count, MPI_DOUBLE, s.rank + 1, t, MPI_COMM_WORLD, &req[n++]);
-      MPI_Isend(row(v, ny - 2 * pad), count, MPI_DOUBLE, s.rank + 1, t, MPI_COMM_WORLD,
-                &req[n++]);
+      MPI_Isend(row(v, ny - 2 * pad), count, MPI_DOUBLE, s.rank + 1, t, MPI_COMM_WORLD, &req[n++]);
     }
   }
   MPI_Waitall(n, req, MPI_STATUSES_IGNORE);
@@ -114,8 +114,8 @@ void ordered_sums(const std::vector<double>& items, int width, double* totals) {
     for (int r = 0; r < ranks; ++r) displs[r] = total, total += counts[r];
     all.resize(std::size_t(total));
   }
-  MPI_Gatherv(items.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Gatherv(items.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, MPI_COMM_WORLD);
   if (me == 0) {  // the serial loop's order: item by item, from 0
     for (int c = 0; c < width; ++c) totals[c] = 0.0;
     for (std::size_t i = 0; i < all.size(); i += std::size_t(width))

@@ -74,8 +74,7 @@ Body cut_strip(const Body& whole, int rank, int ranks) {
   g.words_per_row = wg.words_per_row;
   g.entry_coef = wg.entry_coef;
   g.broken.resize(std::size_t(K * g.rows * g.words_per_row));
-  for (int k = 0; k < K; ++k)
-    std::copy(wg.words(k, r0), wg.words(k, r1), g.words(k, 0));
+  for (int k = 0; k < K; ++k) std::copy(wg.words(k, r0), wg.words(k, r1), g.words(k, 0));
   // Edge cells are numbered row-major, so those of the held rows are one range [e0, e1).
   g.edge_index = cells(wg.edge_index, c0, c1);
   std::int32_t e0 = -1, e1 = -1;
@@ -90,7 +89,8 @@ Body cut_strip(const Body& whole, int rank, int ranks) {
   g.edge_coef.resize(std::size_t(K * g.edge_cells));
   for (int k = 0; k < K; ++k)
     for (std::int64_t e = 0; e < g.edge_cells; ++e)
-      g.edge_coef[std::size_t(k * g.edge_cells + e)] = wg.edge_coef[std::size_t(k * wg.edge_cells + e0 + e)];
+      g.edge_coef[std::size_t(k * g.edge_cells + e)] =
+          wg.edge_coef[std::size_t(k * wg.edge_cells + e0 + e)];
   // Runs of the owned rows only: the force loop walks no other (the padding has none either).
   g.run_offsets.assign(std::size_t(g.rows + 1), 0);
   g.runs.clear();

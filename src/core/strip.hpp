@@ -16,9 +16,9 @@ struct Body;
 
 struct Strip {
   int rank = 0, ranks = 1;
-  int row0 = 0;         // the whole lattice's row of this body's row 0
-  int whole_rows = 0;   // the whole lattice's ny (0: this body is the whole body)
-  int halo = 0;         // rows exchanged on each side (= lattice.pad)
+  int row0 = 0;        // the whole lattice's row of this body's row 0
+  int whole_rows = 0;  // the whole lattice's ny (0: this body is the whole body)
+  int halo = 0;        // rows exchanged on each side (= lattice.pad)
   bool split() const { return ranks > 1; }
 };
 

@@ -1,9 +1,11 @@
 // checkpoint.bin (docs/run-folder.md): the solver state of a run, for `pdpipe run --resume`.
 //   magic "PDPCKPT\n" (8 bytes), format version (uint32), header length (uint32), header (JSON:
-//   pdpipe version, case hash, points, bonds, step, rank, ranks), payload (Simulation::write_checkpoint),
-//   payload length (uint64), CRC-32 of the payload (uint32); integers little-endian.
+//   pdpipe version, case hash, points, bonds, step, rank, ranks), payload
+//   (Simulation::write_checkpoint), payload length (uint64), CRC-32 of the payload (uint32);
+//   integers little-endian.
 // A reader refuses a file of another format version, of another case.toml (hash), of another
-// MPI rank or number of ranks, of another body (points, bonds) and one whose payload does not match its length or CRC.
+// MPI rank or number of ranks, of another body (points, bonds) and one whose payload does not
+// match its length or CRC.
 #pragma once
 
 #include <cstdint>
