@@ -15,6 +15,7 @@
 
 #include "core/body.hpp"
 #include "materials/bond_law.hpp"
+#include "solvers/bond_stiffness.hpp"
 #include "solvers/fields.hpp"
 
 namespace pdp {
@@ -197,13 +198,16 @@ std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::H
   return total;
 }
 
-// The linearisation of bond_force at (eta) in the direction (dvx, dvy) = v_j - v_i, history
-// frozen: with e = xi + eta, s its stretch and n = e/|e|, d f = c cf (g'(s) ds n + g(s) dn),
-// ds = n.dv/|xi| and dn = (dv - n (n.dv))/|e|. A bond past breaking contributes nothing.
+// The linearisation of bond_force at (eta), history frozen, as the bond's 2x2 stiffness K with
+// d f = K (v_j - v_i): with e = xi + eta, s its stretch and n = e/|e|,
+// d f = c cf (g'(s) ds n + g(s) dn), ds = n.dv/|xi| and dn = (dv - n (n.dv))/|e|, so
+// K = b I + (a - b) n n^T with a = c cf g'(s)/|xi| and b = c cf g(s)/|e|. A bond past breaking
+// contributes nothing.
 template <BondLaw Law>
-inline void bond_tangent(const Law& law, double c, double xix, double xiy, double len, double etax,
-                         double etay, double dvx, double dvy, double coef,
-                         const typename Law::History& hist, double& jx, double& jy) {
+inline void bond_stiffness(const Law& law, double c, double xix, double xiy, double len,
+                           double etax, double etay, double coef, const typename Law::History& hist,
+                           BondStiffness::Value& kxx, BondStiffness::Value& kxy,
+                           BondStiffness::Value& kyy) {
   const double ex = xix + etax, ey = xiy + etay;
   const double rr = std::sqrt(ex * ex + ey * ey);
   const double s = bond_stretch(xix, xiy, len, etax, etay, rr);
@@ -212,45 +216,36 @@ inline void bond_tangent(const Law& law, double c, double xix, double xiy, doubl
   const double slope = law.slope_over_c(s, hist);
   const double cf = law.breaks(s, hist) ? 0.0 : coef;
   const double nx = ex / rr, ny = ey / rr;
-  const double nd = nx * dvx + ny * dvy;
-  const double a = c * cf * slope * nd / len;  // along n
-  const double b = c * cf * g / rr;            // rotation of n
-  jx += a * nx + b * (dvx - nx * nd);
-  jy += a * ny + b * (dvy - ny * nd);
+  const double a = c * cf * slope / len;  // along n
+  const double b = c * cf * g / rr;       // rotation of n
+  kxx = BondStiffness::Value(b + (a - b) * nx * nx);
+  kxy = BondStiffness::Value((a - b) * nx * ny);
+  kyy = BondStiffness::Value(b + (a - b) * ny * ny);
 }
 
-// J v: the derivative of the internal force density at f.ux/uy in the direction (vx, vy),
-// with the history and breakage of the last compute() frozen (as trial evaluations), into
-// (jx, jy). The Newton iteration's tangent: one pass over the bonds, like a force evaluation.
+// The tangent of the internal force density at f.ux/uy, with the history and breakage of the
+// last compute() frozen (as trial evaluations), bond by bond into k (solvers/bond_stiffness.hpp):
+// one pass over the bonds like a force evaluation, after which every J v of the Newton step is
+// the law-independent stencil product stiffness_product().
 template <BondLaw Law>
-void tangent_product(const Body& body, const Law& law,
-                     const HistoryArray<typename Law::History>& hist, const Fields& f,
-                     const std::vector<double>& vx, const std::vector<double>& vy,
-                     std::vector<double>& jx, std::vector<double>& jy) {
+void tangent_stiffness(const Body& body, const Law& law,
+                       const HistoryArray<typename Law::History>& hist, const Fields& f,
+                       BondStiffness& k) {
   const std::int64_t n = body.n();
   const double c = body.c;
   const double* ux = f.ux.data();
   const double* uy = f.uy.data();
   const typename Law::History none{};
-  auto at = [&](std::int64_t b) -> const typename Law::History& {
-    if constexpr (Law::kHasHistory)
-      return hist[b];
-    else
-      return none;
-  };
+  k.resize(body);
   if (body.is_mesh()) {
     const CsrBonds& s = *body.csr;
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      double ax = 0, ay = 0;
+    for (std::int64_t i = 0; i < n; ++i)
       for (std::int64_t b = s.offsets[i]; b < s.offsets[i + 1]; ++b) {
         const std::int64_t j = s.j[b];
-        bond_tangent(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i], uy[j] - uy[i],
-                     vx[j] - vx[i], vy[j] - vy[i], body.coef[b], at(b), ax, ay);
+        bond_stiffness(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i], uy[j] - uy[i],
+                       body.coef[b], Law::kHasHistory ? hist[b] : none, k.xx[b], k.xy[b], k.yy[b]);
       }
-      jx[i] = ax;
-      jy[i] = ay;
-    }
     return;
   }
   const Lattice& L = body.lattice;
@@ -258,25 +253,18 @@ void tangent_product(const Body& body, const Law& law,
   const int K = st.size();
 #pragma omp parallel for schedule(static)
   for (int r = L.pad; r < L.ny - L.pad; ++r) {
-    const std::int64_t begin = std::int64_t(r) * L.nx + L.pad;
-    const std::int64_t end = std::int64_t(r) * L.nx + L.nx - L.pad;
-    for (std::int64_t i = begin; i < end; ++i) jx[i] = jy[i] = 0.0;
     const std::int64_t row0 = std::int64_t(r) * L.nx;
-    std::vector<double> cbuf(std::size_t(end - begin));  // the row's coefficients of entry k
-    for (int k = 0; k < K; ++k) {
-      const std::ptrdiff_t off = body.offset[k];
-      for (std::int64_t i = begin; i < end; ++i)
-        cbuf[i - begin] = body.grid.is_broken(k, r, i - row0) ? 0.0 : body.grid.intact_coef(k, i);
-      const double xix = st.xi_x[k], xiy = st.xi_y[k], len = st.len[k];
-      const double* cb = cbuf.data() - begin;
-      const typename Law::History* h = Law::kHasHistory ? hist.data() + k * n : nullptr;
-      double* ax = jx.data();
-      double* ay = jy.data();
-#pragma omp simd
-      for (std::int64_t i = begin; i < end; ++i)
-        bond_tangent(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i],
-                     vx[i + off] - vx[i], vy[i + off] - vy[i], cb[i],
-                     Law::kHasHistory ? h[i] : none, ax[i], ay[i]);
+    const std::int64_t begin = row0 + L.pad, end = row0 + L.nx - L.pad;
+    for (int e = 0; e < K; ++e) {
+      const std::ptrdiff_t off = body.offset[e];
+      const double xix = st.xi_x[e], xiy = st.xi_y[e], len = st.len[e];
+      const typename Law::History* h = Law::kHasHistory ? hist.data() + e * n : nullptr;
+      const std::int64_t at = k.grid_at(body, r, e) - row0;
+      for (std::int64_t i = begin; i < end; ++i) {
+        const double cf = body.grid.is_broken(e, r, i - row0) ? 0.0 : body.grid.intact_coef(e, i);
+        bond_stiffness(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i], cf,
+                       Law::kHasHistory ? h[i] : none, k.xx[at + i], k.xy[at + i], k.yy[at + i]);
+      }
     }
   }
 }

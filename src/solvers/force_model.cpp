@@ -20,9 +20,8 @@ class BondForces final : public ForceModel {
   }
   std::int64_t compute(Fields& f) override { return internal_forces(body_, law_, hist_, f); }
   std::int64_t trial(Fields& f) override { return internal_forces<false>(body_, law_, hist_, f); }
-  void tangent(const Fields& f, const std::vector<double>& vx, const std::vector<double>& vy,
-               std::vector<double>& jx, std::vector<double>& jy) const override {
-    tangent_product(body_, law_, hist_, f, vx, vy, jx, jy);
+  void tangent(const Fields& f, BondStiffness& k) const override {
+    tangent_stiffness(body_, law_, hist_, f, k);
   }
   PointObservables observe(const Fields& f, bool damage, bool bond_damage,
                            bool energy) const override {

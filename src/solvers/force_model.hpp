@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/body.hpp"
+#include "solvers/bond_stiffness.hpp"
 #include "solvers/fields.hpp"
 #include "solvers/observables.hpp"
 
@@ -21,11 +22,9 @@ class ForceModel {
   // The same forces with the bond history and breakage of the last compute() frozen (the
   // quasi-static solver's trial state); returns the bonds that compute() would break here.
   virtual std::int64_t trial(Fields& f) = 0;
-  // J v: the derivative of the internal force density at f.ux/uy in the direction (vx, vy),
-  // history and breakage frozen as in trial(), into (jx, jy) (solvers/force_loop.hpp).
-  virtual void tangent(const Fields& f, const std::vector<double>& vx,
-                       const std::vector<double>& vy, std::vector<double>& jx,
-                       std::vector<double>& jy) const = 0;
+  // The tangent at f.ux/uy, history and breakage frozen as in trial(), bond by bond into k
+  // (solvers/bond_stiffness.hpp: its J v is stiffness_product).
+  virtual void tangent(const Fields& f, BondStiffness& k) const = 0;
   virtual PointObservables observe(const Fields& f, bool damage, bool bond_damage,
                                    bool energy) const = 0;
   // Per-bond history for checkpoints (raw bytes; empty for laws without history).

@@ -158,8 +158,7 @@ void NewtonKrylov::gather_residual(const Fields& f, std::vector<double>& r) cons
   }
 }
 
-void NewtonKrylov::apply(const Fields& f, const ForceModel& forces, const std::vector<double>& v,
-                         std::vector<double>& out) {
+void NewtonKrylov::apply(const std::vector<double>& v, std::vector<double>& out) {
   std::fill(work_.vx.begin(), work_.vx.end(), 0.0);
   std::fill(work_.vy.begin(), work_.vy.end(), 0.0);
   for (std::size_t d = 0; d < dof_.size(); ++d) {
@@ -167,7 +166,7 @@ void NewtonKrylov::apply(const Fields& f, const ForceModel& forces, const std::v
     ((dof_[d] & 1) ? work_.vy[i] : work_.vx[i]) = v[d];
   }
   const auto t0 = std::chrono::steady_clock::now();
-  forces.tangent(f, work_.vx, work_.vy, work_.fx, work_.fy);
+  stiffness_product(body_, stiffness_, work_.vx, work_.vy, work_.fx, work_.fy);
   probe_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.resize(dof_.size());
   for (std::size_t d = 0; d < dof_.size(); ++d) {
@@ -189,6 +188,12 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
   const std::size_t m = dof_.size();
   std::vector<double> r0;
   gather_residual(f, r0);
+  {  // the tangent at f, bond by bond, for every product of this step
+    const auto t0 = std::chrono::steady_clock::now();
+    forces.tangent(f, stiffness_);
+    probe_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++out.evaluations;
+  }
 
   // Right-preconditioned GMRES on A x = R, A = -J, from x = 0 (Saad, Iterative Methods, §9.3).
   const double beta = std::sqrt(dot(r0, r0));
@@ -201,7 +206,7 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
   for (; k < kKrylovMax; ++k) {
     Z.emplace_back();
     precondition(V[k], Z[k]);
-    apply(f, forces, Z[k], w);
+    apply(Z[k], w);
     ++out.evaluations;
     std::vector<double> h(k + 2, 0.0);
     for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
@@ -267,8 +272,7 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
     }
   }
   out.force_s = probe_s_;
-  return out;  // no decrease: f holds the last, shortest try with its forces  // no decrease: f
-               // holds the last, shortest try with its forces
+  return out;  // no decrease: f holds the last, shortest try with its forces
 }
 
 }  // namespace pdp

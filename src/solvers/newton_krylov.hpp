@@ -1,8 +1,9 @@
 // The Newton-Krylov inner solver of the quasi-static solver (solver.inner = "newton";
 // docs/choices.md §4.6). Each Newton step solves J d = -R for the free degrees of freedom by
-// GMRES, J v from the bond laws' tangents in one matrix-free pass over the bonds
-// (ForceModel::tangent), so no tangent matrix is assembled; a backtracking line search on |R|
-// follows.
+// GMRES, J v from the bond laws' tangents: each step evaluates them once per bond
+// (ForceModel::tangent), and each product is then a stencil pass over those 2x2 stiffnesses
+// (solvers/bond_stiffness.hpp), so no tangent matrix is assembled; a backtracking line search on
+// |R| follows.
 //
 // Why it converges where ADR stalls: ADR's rate is set by the spread of the stiffness
 // spectrum, and near a peak the softening zone drives its low end to zero. GMRES is
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "core/body.hpp"
+#include "solvers/bond_stiffness.hpp"
 #include "solvers/fields.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/loads/load.hpp"
@@ -47,7 +49,7 @@ class NewtonKrylov {
   void read(std::istream& in);
 
   struct Step {
-    int evaluations = 0;           // passes over the bonds: tangent products and line-search forces
+    int evaluations = 0;  // passes over the bonds: the tangent, its products, line-search forces
     double force_s = 0;            // wall time of those evaluations
     int krylov = 0;                // GMRES iterations
     double residual = 0;           // relative residual at the new iterate
@@ -65,9 +67,8 @@ class NewtonKrylov {
   struct Factor;
   void build();  // factorises from scale_ and near_coef_
   void gather_residual(const Fields& f, std::vector<double>& r) const;
-  // A v = -J v, the negative tangent (ForceModel::tangent), on the free degrees of freedom.
-  void apply(const Fields& f, const ForceModel& forces, const std::vector<double>& v,
-             std::vector<double>& out);
+  // A v = -J v, the negative tangent of stiffness_, on the free degrees of freedom.
+  void apply(const std::vector<double>& v, std::vector<double>& out);
   void precondition(const std::vector<double>& r, std::vector<double>& z) const;
 
   const Body& body_;
@@ -80,6 +81,7 @@ class NewtonKrylov {
   std::vector<double> near_coef_;      // the short bonds' coefficients, in family order
   double probe_s_ = 0;                 // wall time of the force and tangent passes of a step
   Fields work_;
+  BondStiffness stiffness_;  // the tangent at the iterate of the current step
 };
 
 }  // namespace pdp

@@ -250,7 +250,9 @@ TEST(QuasiStatic, TangentMatchesDifferencesOfTrialForces) {
   for (double scale : {1.02, 0.98}) {
     Fields g = f;
     for (std::int64_t i = 0; i < n; ++i) g.ux[i] *= scale, g.uy[i] *= scale;
-    forces->tangent(g, vx, vy, jx, jy);
+    BondStiffness k;
+    forces->tangent(g, k);
+    stiffness_product(body, k, vx, vy, jx, jy);
     central_difference(*forces, g, vx, vy, 1e-4, dx, dy);
     double err = 0, ref = 0;
     for (std::int64_t i = 0; i < n; ++i) {
