@@ -175,21 +175,33 @@ int accuracy_command(const AccuracyArgs& args) {
   const Case base = load_case(args.case_file);
   if (args.rates.empty() && args.settings.empty())
     throw std::runtime_error("accuracy: no settings (--rates, --setting)");
-  double ref_rate = args.reference_rate;
-  if (ref_rate == 0) {
-    if (args.rates.empty())
-      throw std::runtime_error("accuracy: --reference-rate is needed without --rates");
-    ref_rate = *std::min_element(args.rates.begin(), args.rates.end());
+  std::vector<Setting> settings;
+  if (!args.reference.empty()) {
+    // A reference setting (the quasi-static solver at a tight tolerance and small increments):
+    // its neighbour, the first --setting, is the same a step looser, and the change between
+    // the two estimates the reference's own error.
+    if (args.settings.empty())
+      throw std::runtime_error("accuracy: --reference needs a --setting, its neighbour");
+    settings.push_back(parse_setting(base, args.reference));
+    for (const auto& text : args.settings) settings.push_back(parse_setting(base, text));
+    for (double r : args.rates) settings.push_back(rate_setting(base, r));
+  } else {
+    double ref_rate = args.reference_rate;
+    if (ref_rate == 0) {
+      if (args.rates.empty())
+        throw std::runtime_error("accuracy: --reference-rate is needed without --rates");
+      ref_rate = *std::min_element(args.rates.begin(), args.rates.end());
+    }
+    // The reference and its neighbour at twice its rate. Load-rate errors of the fixed scheme
+    // fall about in proportion to the rate (first order): the change from the neighbour to the
+    // reference then estimates the reference's own error.
+    settings = {rate_setting(base, ref_rate), rate_setting(base, 2 * ref_rate)};
+    settings[0].label += "-reference";
+    settings[0].kase = resolve(base, settings[0].label, settings[0].sets);
+    for (double r : args.rates)
+      if (r != ref_rate && r != 2 * ref_rate) settings.push_back(rate_setting(base, r));
+    for (const auto& text : args.settings) settings.push_back(parse_setting(base, text));
   }
-  // The reference and its neighbour at twice its rate. Load-rate errors of the fixed scheme fall
-  // about in proportion to the rate (first order): the change from the neighbour to the
-  // reference then estimates the reference's own error.
-  std::vector<Setting> settings = {rate_setting(base, ref_rate), rate_setting(base, 2 * ref_rate)};
-  settings[0].label += "-reference";
-  settings[0].kase = resolve(base, settings[0].label, settings[0].sets);
-  for (double r : args.rates)
-    if (r != ref_rate && r != 2 * ref_rate) settings.push_back(rate_setting(base, r));
-  for (const auto& text : args.settings) settings.push_back(parse_setting(base, text));
   fs::create_directories(args.out);
   std::vector<Answers> answers;
   for (const auto& s : settings) answers.push_back(run_setting(s, args.out));
@@ -214,17 +226,24 @@ int accuracy_command(const AccuracyArgs& args) {
   write_file_atomic(args.out / "accuracy.csv", csv);
 
   const Errors& u = errors[1];
+  const std::string what =
+      args.reference.empty()
+          ? fmt::format("{} steps of {:g} m", settings[0].kase.solver.steps,
+                        std::fabs(settings[0].kase.loading.rate))
+          : fmt::format("{}, tolerance {:g}, increments up to {:g}",
+                        name_of(settings[0].kase.solver.kind), settings[0].kase.solver.tolerance,
+                        settings[0].kase.solver.max_increment);
   const std::string judged = fmt::format(
-      "reference: {} ({} steps of {:g} m). Its convergence is judged by its neighbour {} at twice "
-      "the rate: from the neighbour to the reference the peak stress changes by {:.3g}, the peak "
+      "reference: {} ({}). Its convergence is judged by its neighbour {}{}: from the neighbour "
+      "to the reference the peak stress changes by {:.3g}, the peak "
       "strain by {:.3g}, the curve (relative L2 up to strain {:.4g}, {:.0f} % past the peak) by "
       "{}, "
       "and a share {} of the points changes damage by more than 0.5. With errors about "
-      "proportional to the rate these changes estimate the reference's own error: smaller errors "
-      "in accuracy.csv are not resolved.\n",
-      settings[0].label, settings[0].kase.solver.steps, std::fabs(settings[0].kase.loading.rate),
-      settings[1].label, u.peak_stress, u.peak_strain, strain_end, 100 * args.past_peak,
-      cell(u.curve), cell(u.damage));
+      "proportional to the rate (the tolerance) these changes estimate the reference's own error: "
+      "smaller errors in accuracy.csv are not resolved.\n",
+      settings[0].label, what, settings[1].label,
+      args.reference.empty() ? " at twice the rate" : "", u.peak_stress, u.peak_strain, strain_end,
+      100 * args.past_peak, cell(u.curve), cell(u.damage));
   write_file_atomic(args.out / "reference.txt", judged);
   std::cout << csv << "\n" << judged;
 

@@ -58,6 +58,9 @@ struct AccuracyArgs {
   std::filesystem::path out;
   std::vector<double> rates = {1e-6, 2e-7, 5e-8, 2.5e-8};  // |m per step|
   double reference_rate = 0;                               // 0: the smallest of rates
+  // A setting ("label:key=value,...") as the reference instead of a rate, e.g. the quasi-static
+  // solver at a tight tolerance; the first of `settings` is then its neighbour.
+  std::string reference;
   std::vector<std::string> settings;
   double past_peak = 0.2;  // the curve is compared up to this fraction past the peak strain
   int threads = 0;

@@ -230,6 +230,9 @@ int main(int argc, char** argv) {
       ->add_option("--reference-rate", acc.reference_rate,
                    "Rate of the reference run (default: the smallest of --rates)")
       ->check(CLI::PositiveNumber);
+  acc_cmd->add_option("--reference", acc.reference,
+                      "Reference setting \"label:key=value,...\" instead of a rate; the first "
+                      "--setting is its neighbour, judging its convergence");
   acc_cmd->add_option("--setting", acc.settings,
                       "Extra setting \"label:key=value,key=value\" (repeatable)");
   acc_cmd

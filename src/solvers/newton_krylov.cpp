@@ -16,7 +16,10 @@ namespace pdp {
 
 namespace {
 constexpr double kShortBond = 1.5;  // bonds up to this many dx form the preconditioner
-constexpr int kKrylovMax = 60;      // GMRES iterations per Newton step (no restart)
+// GMRES iterations per Newton step (no restart). Where bonds cross their history's kink in
+// numbers a more exact solve buys no more decrease of |R| (300 did no better than 60 on the
+// coarse §4.1 specimen); 30 took 4,387 passes to its limit point against 60's 7,920.
+constexpr int kKrylovMax = 30;
 constexpr int kBacktracks = 8;      // halvings of the line search
 constexpr double kArmijo = 1e-4;    // sufficient decrease of |R|
 constexpr double kShift = 1e-8;     // of the mean diagonal: rigid motions stay solvable
@@ -29,8 +32,48 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 }
 }  // namespace
 
+// The factor P A P^T = L D L^T is computed in double (a near-rigid mode has a pivot of
+// kShift, below float's resolution) and then kept in float for the solves, which only
+// precondition and dominate a Newton step's time (serial, bound by the factor's memory
+// stream): L unit lower triangular in compressed columns, D inverted.
 struct NewtonKrylov::Factor {
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  std::vector<int> perm, col, row;  // P as y[perm[d]] = b[d]; L's column starts, row indices
+  std::vector<float> value, inv_diag;
+  std::vector<float> work;
+
+  void set(const Eigen::SparseMatrix<double>& P) {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(
+        P);
+    const auto& L = ldlt.matrixL().nestedExpression();  // strictly lower, the unit diagonal implied
+    const int m = int(P.rows());
+    const auto& D = ldlt.vectorD();
+    perm.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m);
+    col.assign(L.outerIndexPtr(), L.outerIndexPtr() + m + 1);
+    row.assign(L.innerIndexPtr(), L.innerIndexPtr() + col[m]);
+    value.resize(std::size_t(col[m]));
+    for (int q = 0; q < col[m]; ++q) value[q] = float(L.valuePtr()[q]);
+    inv_diag.resize(std::size_t(m));
+    for (int d = 0; d < m; ++d) inv_diag[d] = float(1.0 / D[d]);
+    work.resize(std::size_t(m));
+  }
+  // z = A^-1 r (P^T L^-T D^-1 L^-1 P).
+  void solve(const std::vector<double>& r, std::vector<double>& z) {
+    const int m = int(perm.size());
+    float* y = work.data();
+    for (int d = 0; d < m; ++d) y[perm[d]] = float(r[d]);
+    for (int j = 0; j < m; ++j) {  // L y' = y, by columns
+      const float yj = y[j];
+      for (int q = col[j]; q < col[j + 1]; ++q) y[row[q]] -= value[q] * yj;
+    }
+    for (int j = 0; j < m; ++j) y[j] *= inv_diag[j];
+    for (int j = m - 1; j >= 0; --j) {  // L^T y' = y: row j of L^T is column j of L
+      float s = y[j];
+      for (int q = col[j]; q < col[j + 1]; ++q) s -= value[q] * y[row[q]];
+      y[j] = s;
+    }
+    z.resize(std::size_t(m));
+    for (int d = 0; d < m; ++d) z[d] = y[perm[d]];
+  }
 };
 
 NewtonKrylov::NewtonKrylov(const Body& body, const Load& load)
@@ -120,7 +163,7 @@ void NewtonKrylov::build() {
     const double diag = P.coeff(d, d);
     P.coeffRef(d, d) = (diag > 1e-12 * mean ? diag : mean) + kShift * mean;
   }
-  factor_->ldlt.compute(P);
+  factor_->set(P);
 }
 
 void NewtonKrylov::write(std::ostream& out) const {
@@ -176,10 +219,9 @@ void NewtonKrylov::apply(const std::vector<double>& v, std::vector<double>& out)
 }
 
 void NewtonKrylov::precondition(const std::vector<double>& r, std::vector<double>& z) const {
-  Eigen::VectorXd w(Eigen::Index(r.size()));
-  for (std::size_t d = 0; d < r.size(); ++d) w[Eigen::Index(d)] = weight_[d] * r[d];
-  const Eigen::VectorXd s = factor_->ldlt.solve(w);
-  z.assign(s.data(), s.data() + s.size());
+  std::vector<double> w(r.size());
+  for (std::size_t d = 0; d < r.size(); ++d) w[d] = weight_[d] * r[d];
+  factor_->solve(w, z);
 }
 
 NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double residual, double eta) {

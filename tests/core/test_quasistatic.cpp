@@ -89,7 +89,8 @@ TEST_P(EachInner, ElasticPlateConvergesInTwoIncrements) {
   } else {
     // Newton solves the (nearly) linear increment in one or two steps whose GMRES needs a
     // bounded number of products (the preconditioner has the operator's continuum limit):
-    // 30-42 passes over the bonds with g++ and clang, where ADR takes hundreds.
+    // a few dozen passes over the bonds (each step's tangent included), where ADR takes
+    // hundreds.
     for (const auto& r : rows) EXPECT_LE(r.iterations, 60);
   }
   // The same fitted strain as the ADR test of this plate (test_solvers.cpp): sigma/E in x.
