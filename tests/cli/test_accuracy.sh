@@ -2,7 +2,8 @@
 # End-to-end checks of `pdpipe accuracy` on a small intact compression: accuracy.csv has one row
 # per setting (reference, its neighbour at twice the rate, the other rates, the --setting ones)
 # with the reference's errors 0; a --setting on another grid is compared without its damage map;
-# the Pareto plots are written; a rerun reuses the finished runs; a bad value or unknown key is refused.
+# the Pareto plots are written; a rerun reuses the finished runs; a bad value or unknown key is refused;
+# a setting can be the reference (--reference), judged by the first --setting.
 # Usage: test_accuracy.sh PDPIPE SOURCE_DIR
 set -euo pipefail
 pdpipe=$1
@@ -51,4 +52,20 @@ if "$pdpipe" accuracy "$work/small.toml" -o "$work/bad" --setting "y:solver.spee
   fail "unknown key accepted"
 fi
 grep -q 'setting y: .*solver.speed: unknown key' "$work/err4.txt" || fail "$(cat "$work/err4.txt")"
+# A setting as the reference (the quasi-static solver at a tight tolerance), judged by the
+# first --setting; the rates follow. Loaded to 5e-5 m, before any bond softens: cheap.
+qs="solver.kind=quasistatic,loading.end=-5e-5,solver.max_increment=1e-5,solver.min_increment=1e-6"
+"$pdpipe" accuracy "$work/small.toml" -o "$work/accqs" --rates 4e-7 --threads 1 --no-plot \
+  --past-peak 0 --reference "qsref:$qs,solver.tolerance=1e-6" --setting "qs:$qs,solver.tolerance=1e-4" \
+  > /dev/null 2> "$work/err5.txt" || fail "accuracy --reference failed: $(cat "$work/err5.txt")"
+csv=$work/accqs/accuracy.csv
+cut -d, -f1 "$csv" | tr '\n' ' ' | grep -qx 'label qsref qs adr-rate4e-07 ' \
+  || fail "rows with --reference: $(cut -d, -f1 "$csv" | tr '\n' ' ')"
+grep -q '^qsref,quasistatic,.*,0,0,0,0,$' "$csv" || fail "reference row: $(grep qsref "$csv")"
+grep -q 'reference: qsref (quasistatic, tolerance 1e-06, increments up to 1e-05). .*judged by its neighbour qs:' \
+  "$work/accqs/reference.txt" || fail "$(cat "$work/accqs/reference.txt")"
+if "$pdpipe" accuracy "$work/small.toml" -o "$work/bad" --reference "qsref:$qs" 2> "$work/err6.txt"; then
+  fail "--reference without a neighbour accepted"
+fi
+grep -q 'needs a --setting, its neighbour' "$work/err6.txt" || fail "$(cat "$work/err6.txt")"
 echo "ok"
