@@ -29,9 +29,8 @@ class BondForces final : public ForceModel {
     comm::exchange_halo(body_, f.ux, f.uy);
     return comm::sum(body_.strip, internal_forces<false>(body_, law_, hist_, f));
   }
-  void tangent(const Fields& f, const std::vector<double>& vx, const std::vector<double>& vy,
-               std::vector<double>& jx, std::vector<double>& jy) const override {
-    tangent_product(body_, law_, hist_, f, vx, vy, jx, jy);
+  void tangent(const Fields& f, BondStiffness& k) const override {
+    tangent_stiffness(body_, law_, hist_, f, k);
   }
   PointObservables observe(const Fields& f, bool damage, bool bond_damage,
                            bool energy) const override {

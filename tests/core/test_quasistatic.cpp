@@ -89,7 +89,8 @@ TEST_P(EachInner, ElasticPlateConvergesInTwoIncrements) {
   } else {
     // Newton solves the (nearly) linear increment in one or two steps whose GMRES needs a
     // bounded number of products (the preconditioner has the operator's continuum limit):
-    // 30-42 passes over the bonds with g++ and clang, where ADR takes hundreds.
+    // a few dozen passes over the bonds (each step's tangent included), where ADR takes
+    // hundreds.
     for (const auto& r : rows) EXPECT_LE(r.iterations, 60);
   }
   // The same fitted strain as the ADR test of this plate (test_solvers.cpp): sigma/E in x.
@@ -250,7 +251,9 @@ TEST(QuasiStatic, TangentMatchesDifferencesOfTrialForces) {
   for (double scale : {1.02, 0.98}) {
     Fields g = f;
     for (std::int64_t i = 0; i < n; ++i) g.ux[i] *= scale, g.uy[i] *= scale;
-    forces->tangent(g, vx, vy, jx, jy);
+    BondStiffness k;
+    forces->tangent(g, k);
+    stiffness_product(body, k, vx, vy, jx, jy);
     central_difference(*forces, g, vx, vy, 1e-4, dx, dy);
     double err = 0, ref = 0;
     for (std::int64_t i = 0; i < n; ++i) {
