@@ -68,11 +68,15 @@ void adr_step(benchmark::State& state) {
 }  // namespace
 
 void pmb(benchmark::State& s) { force_loop<PmbLaw>(s, "pmb"); }
-void rock_irreversible(benchmark::State& s) { force_loop<RockIrreversibleLaw>(s, "rock"); }
+void rock_irreversible(benchmark::State& s) { force_loop<RockIrreversibleLaw<>>(s, "rock"); }
+void rock_irreversible_fp32(benchmark::State& s) {
+  force_loop<RockIrreversibleLaw<HistoryPrecision::Fp32>>(s, "rock");
+}
 void rock_elastic(benchmark::State& s) { force_loop<RockElasticLaw>(s, "rock"); }
 
 BENCHMARK(pmb)->Args({250000, 4})->Args({250000, 3})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_irreversible)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(rock_irreversible_fp32)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_elastic)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(adr_step)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -17,6 +17,10 @@ namespace pdp {
 enum class GridKind { Uniform, Mesh };              // cell centres (stencil) or gmsh centroids
 enum class MaterialModel { Pmb, Rock };             // Eq. 7 or Eqs. 9-19
 enum class History { Irreversible, Elastic };       // rock law's damage memory
+// Storage of the irreversible rock law's two extremes per bond (materials/rock.hpp): 16-bit
+// codes over the damage bands, floats or doubles.
+enum class HistoryPrecision { Q16, Fp32, Fp64 };
+inline constexpr HistoryPrecision kDefaultHistoryPrecision = HistoryPrecision::Q16;
 enum class LoadingKind { Displacement, Traction };  // boundary layers or edge tractions
 enum class Lateral { Free, Fixed };                 // layer x displacement
 enum class SolverKind { Adr, Explicit, Quasistatic };
@@ -69,6 +73,7 @@ struct MaterialSpec {
   double gamma_c = 0.8;
   double beta_c = 7.0;
   History history = History::Irreversible;
+  HistoryPrecision history_precision = kDefaultHistoryPrecision;
   bool operator==(const MaterialSpec&) const = default;
 };
 

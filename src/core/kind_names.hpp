@@ -29,6 +29,10 @@ struct EnumNames<History> {
   static constexpr std::array<std::string_view, 2> names{"irreversible", "elastic"};
 };
 template <>
+struct EnumNames<HistoryPrecision> {
+  static constexpr std::array<std::string_view, 3> names{"16bit", "fp32", "fp64"};
+};
+template <>
 struct EnumNames<LoadingKind> {
   static constexpr std::array<std::string_view, 2> names{"displacement", "traction"};
 };

@@ -203,6 +203,12 @@ std::vector<KeyDef<Case>> make_case_keys() {
       "rock law: secant unloading with per-sign envelopes, or damage "
       "from the current stretch only (docs/model.md §3.2)",
       [](C & c) -> auto& { return c.material.history; }));
+  k.push_back(choice<HistoryPrecision, C>(
+      "material.history_precision",
+      "irreversible rock law: each bond's two extremes as 16-bit codes over the damage bands "
+      "(4 bytes per bond), floats (8) or doubles (16), each rounded toward zero (README "
+      "\"Speed and memory\")",
+      [](C & c) -> auto& { return c.material.history_precision; }));
   k.push_back(choice<LoadingKind, C>(
       "loading.kind", "boundary layers moved top and bottom, or edge tractions",
       [](C & c) -> auto& { return c.loading.kind; }));

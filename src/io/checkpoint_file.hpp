@@ -14,7 +14,9 @@
 
 namespace pdp {
 
-inline constexpr std::uint32_t kCheckpointVersion = 3;  // 3: breakage as bits on the uniform grid
+// 3: breakage as bits on the uniform grid; 4: the rock law's history in
+// material.history_precision's width (16-bit codes by default)
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 struct CheckpointHeader {
   std::string pdpipe_version;

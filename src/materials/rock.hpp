@@ -15,6 +15,9 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #include "core/case.hpp"
 #include "materials/bond_law.hpp"
@@ -112,35 +115,107 @@ struct RockElasticLaw {
 };
 static_assert(BondLaw<RockElasticLaw>);
 
+// The two extremes an irreversible bond keeps, stored in one of the widths of HistoryPrecision.
+// Each store hands back an extreme no farther from zero than the true one, so the History never
+// overstates it: a bond that only reached s1 stays undamaged, one that only reached st does
+// not break. smax/smin decode, record folds the current stretch in.
+template <class T>
+struct FloatExtremes {
+  struct History {
+    T s_max = 0;  // largest tensile stretch seen, >= 0 (rounded inward)
+    T s_min = 0;  // most negative compressive stretch seen, <= 0 (rounded inward)
+  };
+  explicit FloatExtremes(const RockEnvelope&) {}
+  // A T no farther from zero than x and within one ulp of it. For float, shrinking by 2^-24
+  // first makes round-to-nearest land inside, since half a float ulp is <= 2^-24 |x|.
+  static T inward(double x) {
+    if constexpr (sizeof(T) == sizeof(double))
+      return x;
+    else
+      return T(x * (1.0 - 0x1p-24));
+  }
+  double smax(const History& h) const { return double(h.s_max); }
+  double smin(const History& h) const { return double(h.s_min); }
+  void record(History& h, double s) const {
+    h.s_max = std::max(h.s_max, inward(s));  // kept when s is not past it: no drift
+    h.s_min = std::min(h.s_min, inward(s));
+  }
+};
+
+// 16 bits per extreme (README "Speed and memory"): below s1t (above s1c) the extreme does not
+// change the law, so code 0 stands for "not past the linear band" (decoded as 0) and codes
+// 1..kTop step evenly through (s1t, st] (and [sc, s1c)); kTop + 1 decodes past st, as a broken
+// bond's history may. A code is the largest whose stretch does not exceed the extreme, so it
+// understates it by less than one step, (st - s1t)/kTop. Only a bond unloading or reloading
+// below its extreme sees the difference: one loading past it reads the current stretch.
+// The two codes share one 32-bit word (tensile low, compressive high): g++ 12 vectorises the
+// force loop with 32-bit integers beside the doubles, not with 16-bit ones.
+struct Q16Extremes {
+  struct History {
+    std::uint32_t codes = 0;
+  };
+  static constexpr double kTop = 65534;
+  double s1t, dt, inv_dt;  // tensile code q stands for s1t + q dt
+  double s1c, dc, inv_dc;  // compressive: s1c + q dc, dc < 0
+  explicit Q16Extremes(const RockEnvelope& e)
+      : s1t(e.s1t),
+        dt((e.st - e.s1t) / kTop),
+        inv_dt(kTop / (e.st - e.s1t)),
+        s1c(e.s1c),
+        dc((e.sc - e.s1c) / kTop),
+        inv_dc(kTop / (e.sc - e.s1c)) {}
+  static std::uint32_t tensile(const History& h) { return h.codes & 0xffffu; }
+  static std::uint32_t compressive(const History& h) { return h.codes >> 16; }
+  // Arithmetic only, no select with arithmetic in an arm (see the top of this file).
+  static double decode(double q, double s1, double d) { return double(q != 0.0) * s1 + q * d; }
+  // The largest code whose stretch lies no farther from zero than s (0 within the band): the
+  // truncated quotient, one less where the quotient's rounding overshot (never code 0, which
+  // decodes to 0). In doubles up to the one conversion, so that g++ vectorises it.
+  static std::uint32_t encode(double s, double s1, double d, double inv_d) {
+    const double q = std::trunc(std::min(std::max((s - s1) * inv_d, 0.0), kTop + 1));
+    const double over = double(std::abs(decode(q, s1, d)) > std::abs(s));
+    return std::uint32_t(std::int32_t(q - over));
+  }
+  double smax(const History& h) const { return decode(double(tensile(h)), s1t, dt); }
+  double smin(const History& h) const { return decode(double(compressive(h)), s1c, dc); }
+  void record(History& h, double s) const {
+    const std::uint32_t t = std::max(tensile(h), encode(s, s1t, dt, inv_dt));
+    const std::uint32_t c = std::max(compressive(h), encode(s, s1c, dc, inv_dc));
+    h.codes = t | c << 16;
+  }
+};
+
+template <HistoryPrecision P>
+using ExtremeStore =
+    std::conditional_t<P == HistoryPrecision::Q16, Q16Extremes,
+                       FloatExtremes<std::conditional_t<P == HistoryPrecision::Fp32, float, double>>>;
+
 // The default (docs/model.md §3.2 "irreversible"): each sign keeps its own extreme stretch; inside
 // its envelope a bond unloads and reloads along the secant through that extreme, so damage never
 // heals, and tensile damage does not soften compression nor the reverse.
+template <HistoryPrecision P = kDefaultHistoryPrecision>
 struct RockIrreversibleLaw {
   RockEnvelope env;
+  ExtremeStore<P> store;
 
-  struct History {
-    float s_max = 0.0f;  // largest tensile stretch seen, >= 0 (rounded inward)
-    float s_min = 0.0f;  // most negative compressive stretch seen, <= 0 (rounded inward)
-  };
+  using History = typename ExtremeStore<P>::History;
   static constexpr bool kHasHistory = true;
 
-  explicit RockIrreversibleLaw(const MaterialSpec& m) : env(m) {}
+  explicit RockIrreversibleLaw(const MaterialSpec& m) : env(m), store(env) {}
 
-  // A float no farther from zero than x and within one float ulp of it, so the History never
-  // overstates an extreme: a bond that only reached s1 stays undamaged. Shrinking by 2^-24
-  // first makes round-to-nearest land inside, since half a float ulp is <= 2^-24 |x|.
-  static float inward(double x) { return float(x * (1.0 - 0x1p-24)); }
-  // Extremes including the current stretch, which is exact where float storage rounds it.
-  static double s_max_of(double s, const History& h) { return std::max(double(h.s_max), s); }
-  static double s_min_of(double s, const History& h) { return std::min(double(h.s_min), s); }
+  // The stored extremes, and the extremes including the current stretch, which is exact where
+  // the storage rounds it.
+  double s_max(const History& h) const { return store.smax(h); }
+  double s_min(const History& h) const { return store.smin(h); }
+  double s_max_of(double s, const History& h) const { return std::max(store.smax(h), s); }
+  double s_min_of(double s, const History& h) const { return std::min(store.smin(h), s); }
   // Ever past st or sc: carries nothing in either sign.
   bool broken(double smax, double smin) const { return (smax > env.st) | (smin < env.sc); }
 
   // Eq. 16 with alpha frozen at the extreme of the current sign: g/c = s (1 - alpha(s_h)).
   double g_over_c(double s, History& h) const {
     const double smax = s_max_of(s, h), smin = s_min_of(s, h);
-    h.s_max = std::max(h.s_max, inward(s));  // kept when s is not past it: no drift
-    h.s_min = std::min(h.s_min, inward(s));
+    store.record(h, s);
     const double sh = s >= 0.0 ? smax : smin;
     return s * env.secant(sh, broken(smax, smin));
   }
@@ -149,7 +224,7 @@ struct RockIrreversibleLaw {
   double slope_over_c(double s, const History& h) const {
     const double smax = s_max_of(s, h), smin = s_min_of(s, h);
     const bool gone = broken(smax, smin);
-    const bool loading = s >= 0.0 ? s >= double(h.s_max) : s <= double(h.s_min);
+    const bool loading = s >= 0.0 ? s >= s_max(h) : s <= s_min(h);
     const double sh = s >= 0.0 ? smax : smin;
     return gone ? 0.0 : loading ? env.slope_over_c(s) : env.secant(sh);
   }
@@ -172,7 +247,10 @@ struct RockIrreversibleLaw {
     return std::max(env.alpha(s_max_of(s, h)), env.alpha(s_min_of(s, h)));
   }
 };
-static_assert(BondLaw<RockIrreversibleLaw>);
-static_assert(sizeof(RockIrreversibleLaw::History) == 8);
+static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Q16>>);
+static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp32>>);
+static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp64>>);
+static_assert(sizeof(RockIrreversibleLaw<HistoryPrecision::Q16>::History) == 4);
+static_assert(sizeof(RockIrreversibleLaw<HistoryPrecision::Fp32>::History) == 8);
 
 }  // namespace pdp

@@ -43,13 +43,26 @@ class BondForces final : public ForceModel {
   HistoryArray<typename Law::History> hist_;
 };
 
+template <class Law>
+std::unique_ptr<ForceModel> make(const MaterialSpec& material, Body& body) {
+  return std::make_unique<BondForces<Law>>(Law(material), body);
+}
+
 }  // namespace
 
 std::unique_ptr<ForceModel> make_force_model(const MaterialSpec& material, Body& body) {
   if (material.model == MaterialModel::Rock) {
     if (material.history == History::Elastic)
       return std::make_unique<BondForces<RockElasticLaw>>(RockElasticLaw(material), body);
-    return std::make_unique<BondForces<RockIrreversibleLaw>>(RockIrreversibleLaw(material), body);
+    switch (material.history_precision) {
+      case HistoryPrecision::Q16:
+        return make<RockIrreversibleLaw<HistoryPrecision::Q16>>(material, body);
+      case HistoryPrecision::Fp32:
+        return make<RockIrreversibleLaw<HistoryPrecision::Fp32>>(material, body);
+      case HistoryPrecision::Fp64:
+        break;
+    }
+    return make<RockIrreversibleLaw<HistoryPrecision::Fp64>>(material, body);
   }
   return std::make_unique<BondForces<PmbLaw>>(PmbLaw{material.s0}, body);
 }

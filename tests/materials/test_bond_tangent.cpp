@@ -47,10 +47,10 @@ TEST_P(BondTangent, RockElasticSlopeIsTheEnvelopesDerivative) {
 }
 
 TEST_P(BondTangent, RockIrreversibleSlopeFollowsEnvelopeOrSecant) {
-  const RockIrreversibleLaw law(GetParam().spec());
+  const RockIrreversibleLaw<> law(GetParam().spec());
   const RockEnvelope& env = law.env;
   // A bond damaged in tension to s_h = 1.5 s1t and in compression to 1.5 s1c.
-  RockIrreversibleLaw::History h;
+  RockIrreversibleLaw<>::History h;
   law.g_over_c(1.5 * env.s1t, h);
   law.g_over_c(1.5 * env.s1c, h);
   int secant = 0, envelope = 0;
@@ -60,14 +60,15 @@ TEST_P(BondTangent, RockIrreversibleSlopeFollowsEnvelopeOrSecant) {
       EXPECT_EQ(slope, 0.0) << "s = " << s;
       continue;
     }
-    const bool inside = s >= 0 ? s < h.s_max : s > h.s_min;
+    const double smax = law.s_max(h), smin = law.s_min(h);
+    const bool inside = s >= 0 ? s < smax : s > smin;
     // Differences across the kink at the extreme itself average two slopes: checked below.
-    if (std::abs(s - (s >= 0 ? h.s_max : h.s_min)) < 1e-3 * std::abs(s)) continue;
+    if (std::abs(s - (s >= 0 ? smax : smin)) < 1e-3 * std::abs(s)) continue;
     // Inside the extremes the bond unloads along its secant; there g/c = s (1 - alpha(s_h)).
     EXPECT_NEAR(slope, numeric_slope(law, s, h), 1e-6 * std::max(1.0, std::abs(slope)))
         << "s = " << s;
     if (inside) {
-      EXPECT_DOUBLE_EQ(slope, env.secant(s >= 0 ? double(h.s_max) : double(h.s_min)));
+      EXPECT_DOUBLE_EQ(slope, env.secant(s >= 0 ? smax : smin));
       ++secant;
     } else {
       EXPECT_DOUBLE_EQ(slope, env.slope_over_c(s));
@@ -77,7 +78,7 @@ TEST_P(BondTangent, RockIrreversibleSlopeFollowsEnvelopeOrSecant) {
   EXPECT_GT(secant, 3);  // both branches were checked
   EXPECT_GT(envelope, 3);
   // At the extreme itself the loading side is taken: the envelope's slope.
-  EXPECT_DOUBLE_EQ(law.slope_over_c(double(h.s_max), h), env.slope_over_c(double(h.s_max)));
+  EXPECT_DOUBLE_EQ(law.slope_over_c(law.s_max(h), h), env.slope_over_c(law.s_max(h)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Params, BondTangent,

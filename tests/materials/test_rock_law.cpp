@@ -22,7 +22,7 @@ std::vector<double> path(double a, double b, int n) {
 
 class RockLawTest : public ::testing::TestWithParam<RockParams> {
  protected:
-  RockIrreversibleLaw irr{GetParam().spec()};
+  RockIrreversibleLaw<> irr{GetParam().spec()};
   RockElasticLaw ela{GetParam().spec()};
   const RockEnvelope& env = irr.env;
   // A stretch in tensile softening and one in compressive hardening.
@@ -31,24 +31,25 @@ class RockLawTest : public ::testing::TestWithParam<RockParams> {
 };
 
 TEST_P(RockLawTest, IrreversibleLoadsAlongTheEnvelope) {
-  RockIrreversibleLaw::History h;
+  RockIrreversibleLaw<>::History h;
   for (const double s : path(0.0, sa_t(), 200)) {
     EXPECT_NEAR(irr.g_over_c(s, h), env.g_over_c(s), 1e-14 * env.s2t) << s;
     EXPECT_FALSE(irr.breaks(s, h));
     EXPECT_NEAR(irr.damage(s, h), env.alpha(s), 1e-14) << s;
-    EXPECT_LE(double(h.s_max), s);  // float storage never overstates the extreme
-    EXPECT_GE(double(h.s_max), s * (1 - 0x1p-22));  // within a float ulp or so
+    EXPECT_LE(irr.s_max(h), s);  // the storage never overstates the extreme
+    // and is within one code of it past the linear band (0 inside it)
+    EXPECT_GE(irr.s_max(h), s <= env.s1t ? 0.0 : s - irr.store.dt);
     EXPECT_NEAR(irr.work_over_c(s, h), env.work_over_c(s), 1e-12 * env.work_over_c(s)) << s;
   }
-  EXPECT_EQ(h.s_min, 0.0f);
+  EXPECT_EQ(irr.s_min(h), 0.0);
 }
 
 // Unloading to zero and reloading follows the secant through s_max, which stays below the
 // envelope: damage never heals. Past s_max the bond rejoins the envelope.
 TEST_P(RockLawTest, IrreversibleUnloadsAndReloadsAlongTheTensileSecant) {
-  RockIrreversibleLaw::History h;
+  RockIrreversibleLaw<>::History h;
   for (const double s : path(0.0, sa_t(), 50)) irr.g_over_c(s, h);
-  const double smax = h.s_max;  // as stored
+  const double smax = irr.s_max(h);  // as stored
   const double a = env.alpha(smax);
   ASSERT_GT(a, 0.1);
   const auto down = path(smax, 0.0, 40), up = path(0.0, smax, 40);
@@ -63,16 +64,16 @@ TEST_P(RockLawTest, IrreversibleUnloadsAndReloadsAlongTheTensileSecant) {
       EXPECT_FALSE(irr.breaks(s, h));
     }
   }
-  EXPECT_EQ(h.s_max, float(smax));
+  EXPECT_EQ(irr.s_max(h), smax);
   for (const double s : path(sa_t(), env.st, 20)) {
     EXPECT_NEAR(irr.g_over_c(s, h), env.g_over_c(s), 1e-14 * env.s2t) << s;
   }
 }
 
 TEST_P(RockLawTest, TensileDamageDoesNotSoftenCompression) {
-  RockIrreversibleLaw::History h;
+  RockIrreversibleLaw<>::History h;
   for (const double s : path(0.0, sa_t(), 50)) irr.g_over_c(s, h);
-  const double at = env.alpha(h.s_max);
+  const double at = env.alpha(irr.s_max(h));
   for (const double s : path(0.0, sa_c(), 50)) {
     EXPECT_NEAR(irr.g_over_c(s, h), env.g_over_c(s), -1e-14 * env.s2c) << s;
     EXPECT_NEAR(irr.damage(s, h), std::max(at, env.alpha(s)), 1e-14) << s;
@@ -83,11 +84,11 @@ TEST_P(RockLawTest, TensileDamageDoesNotSoftenCompression) {
 }
 
 TEST_P(RockLawTest, CompressiveDamageDoesNotSoftenTension) {
-  RockIrreversibleLaw::History h;
+  RockIrreversibleLaw<>::History h;
   for (const double s : path(0.0, sa_c(), 50)) irr.g_over_c(s, h);
-  const double ac = env.alpha(h.s_min);
+  const double ac = env.alpha(irr.s_min(h));
   ASSERT_GT(ac, 0.0);
-  for (const double s : path(double(h.s_min), 0.0, 20)) {
+  for (const double s : path(irr.s_min(h), 0.0, 20)) {
     EXPECT_NEAR(irr.g_over_c(s, h), s * (1.0 - ac), -1e-14 * env.s2c) << s;
   }
   for (const double s : path(0.0, sa_t(), 50)) {
@@ -119,7 +120,7 @@ TEST_P(RockLawTest, BondsPastTheFractureStretchesBreak) {
     EXPECT_EQ(ela.work_over_c(past, he), 0.0);
     EXPECT_EQ(ela.damage(past, he), 1.0);
 
-    RockIrreversibleLaw::History h;
+    RockIrreversibleLaw<>::History h;
     irr.g_over_c(before, h);
     EXPECT_FALSE(irr.breaks(before, h));
     EXPECT_EQ(irr.g_over_c(past, h), 0.0);
@@ -138,7 +139,7 @@ TEST_P(RockLawTest, BondsPastTheFractureStretchesBreak) {
 // triangle (docs/model.md §4), which is also the integral of g along the path it took.
 TEST_P(RockLawTest, UnloadedBondWorkIsEnvelopeWorkLessTheRecoverableTriangle) {
   for (const double sa : {sa_t(), sa_c()}) {
-    RockIrreversibleLaw::History h;
+    RockIrreversibleLaw<>::History h;
     double path_work = 0.0, prev = 0.0, gprev = 0.0;
     const auto step = [&](double s) {  // trapezoids: exact on the linear secant legs
       const double g = irr.g_over_c(s, h);
@@ -146,7 +147,7 @@ TEST_P(RockLawTest, UnloadedBondWorkIsEnvelopeWorkLessTheRecoverableTriangle) {
       prev = s, gprev = g;
     };
     for (const double s : path(0.0, sa, 100)) irr.g_over_c(s, h);
-    const double sh = sa > 0 ? double(h.s_max) : double(h.s_min);
+    const double sh = sa > 0 ? irr.s_max(h) : irr.s_min(h);
     const double wh = env.work_over_c(sh), gh = env.g_over_c(sh);
     prev = sh, gprev = gh, path_work = wh;
     for (const double s : path(sh, 0.2 * sh, 40)) {
@@ -166,7 +167,7 @@ TEST_P(RockLawTest, UnloadedBondWorkIsEnvelopeWorkLessTheRecoverableTriangle) {
 
 // A bond taken to both ends of the linear band, and back, is still undamaged.
 TEST_P(RockLawTest, BondWithinTheLinearBandStaysUndamaged) {
-  RockIrreversibleLaw::History h;
+  RockIrreversibleLaw<>::History h;
   for (const double s : {env.s1c, 0.5 * env.s1c, 0.0, 0.5 * env.s1t, env.s1t, 0.0, 0.7 * env.s1c}) {
     EXPECT_EQ(irr.g_over_c(s, h), s);
     EXPECT_EQ(irr.damage(s, h), 0.0);
@@ -174,17 +175,53 @@ TEST_P(RockLawTest, BondWithinTheLinearBandStaysUndamaged) {
   }
 }
 
-// The History stores each extreme as a float no farther from zero, and at most about one
+// The float History stores each extreme as a float no farther from zero, and at most about one
 // float ulp inside it.
-TEST(RockIrreversibleLaw, HistoryRoundsInward) {
+TEST(RockIrreversibleLaw, FloatHistoryRoundsInward) {
+  using Store = FloatExtremes<float>;
   for (int i = 0; i < 20000; ++i) {
     const double x = (i % 2 ? -1.0 : 1.0) * 1e-5 * std::exp(1e-3 * i);  // 1e-5 .. 5e-3
-    const float f = RockIrreversibleLaw::inward(x);
+    const float f = Store::inward(x);
     ASSERT_LE(std::abs(double(f)), std::abs(x)) << x;
     const float beyond = std::nextafter(std::nextafter(f, 2.0f * f), 2.0f * f);
     ASSERT_GT(std::abs(double(beyond)), std::abs(x)) << x;  // at most 2 ulp inside
   }
-  EXPECT_EQ(RockIrreversibleLaw::inward(0.0), 0.0f);
+  EXPECT_EQ(Store::inward(0.0), 0.0f);
+}
+
+// The 16-bit History: each extreme's code decodes to the largest code stretch no farther from
+// zero than it, 0 inside the linear band, and past the fracture stretch once beyond st + step.
+TEST_P(RockLawTest, Q16HistoryRoundsInwardWithinOneCode) {
+  const Q16Extremes q(env);
+  for (int i = 0; i <= 200000; ++i) {
+    const double s = env.sc * 1.01 + (env.st - env.sc) * 1.02 * i / 200000.0;
+    Q16Extremes::History h;
+    q.record(h, s);
+    const double smax = q.smax(h), smin = q.smin(h);
+    if (s <= env.s1t) {
+      ASSERT_EQ(Q16Extremes::tensile(h), 0u) << s;
+    }
+    if (s >= env.s1c) {
+      ASSERT_EQ(Q16Extremes::compressive(h), 0u) << s;
+    }
+    ASSERT_LE(smax, std::max(s, 0.0)) << s;  // never overstated
+    ASSERT_GE(smin, std::min(s, 0.0)) << s;
+    if (s > env.s1t + q.dt && s < env.st + q.dt) {
+      ASSERT_GT(smax, s - q.dt) << s;  // within one code
+    }
+    if (s < env.s1c + q.dc && s > env.sc + q.dc) {
+      ASSERT_LT(smin, s - q.dc) << s;
+    }
+    ASSERT_EQ(irr.broken(smax, smin), s > env.st + q.dt || s < env.sc + q.dc) << s;
+  }
+  // Codes only grow: a smaller stretch later leaves the extreme as it was.
+  Q16Extremes::History h;
+  q.record(h, env.s2t);
+  const auto t = Q16Extremes::tensile(h);
+  q.record(h, env.s1t * 1.01);
+  q.record(h, env.s2c);
+  EXPECT_EQ(Q16Extremes::tensile(h), t);
+  EXPECT_GT(Q16Extremes::compressive(h), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Params, RockLawTest,
