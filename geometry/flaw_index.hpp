@@ -19,6 +19,8 @@ struct FlawIndex {
 
   bool removes(double x, double y) const;
   bool cuts(double ax, double ay, double bx, double by) const;
+  // The box of every segment (xmin, xmax, ymin, ymax); empty (xmin > xmax) without segments.
+  const std::array<double, 4>& bbox() const { return bbox_; }
 
   std::vector<FlawShape> shapes;
 

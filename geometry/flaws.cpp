@@ -142,6 +142,10 @@ bool Flaws::cuts(double ax, double ay, double bx, double by) const {
   return index_ && index_->cuts(ax, ay, bx, by);
 }
 
+std::array<double, 4> Flaws::bbox() const {
+  return index_ ? index_->bbox() : std::array<double, 4>{1e300, -1e300, 1e300, -1e300};
+}
+
 std::vector<Polyline> Flaws::outlines() const {
   std::vector<Polyline> out;
   if (!index_) return out;

@@ -48,6 +48,9 @@ class Flaws {
   bool removes(double x, double y) const;
   // The bond segment a-b crosses a flaw curve (or a removed region): it starts broken.
   bool cuts(double ax, double ay, double bx, double by) const;
+  // The bounding box (xmin, xmax, ymin, ymax) of every flaw curve and face: cuts() is false for
+  // a bond whose own box does not meet it. Empty (xmin > xmax) without flaws.
+  std::array<double, 4> bbox() const;
   // Outlines for drawing: the curve of a cut, the boundary of a finite-width flaw.
   std::vector<Polyline> outlines() const;
   std::size_t size() const;  // number of flaws

@@ -26,6 +26,7 @@ int bench_command(const BenchArgs& args) {
   c.specimen.width = c.specimen.height = side;
   // Elastic: no bond breaks, every bond does the full work each step.
   c.material.model = args.model;
+  c.material.history_precision = args.history_precision;
   c.material.s0 = 1.0;
   c.material.ft = 1e9;
   c.material.fc = 1e10;
@@ -37,10 +38,17 @@ int bench_command(const BenchArgs& args) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const std::int64_t rss_before = std::int64_t(usage.ru_maxrss) * 1024;
+  const auto cpu_s = [&] {
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  };
+  const double cpu_before = cpu_s();
   const auto t_setup = std::chrono::steady_clock::now();
   Simulation sim(c, build_body(c, geo.specimen, geo.flaws));
   const double setup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
+  const double setup_cpu_s = cpu_s() - cpu_before;
   const std::int64_t bonds = sim.body().bonds();
   sim.advance();  // first touch of every array outside the timing
   const auto t0 = std::chrono::steady_clock::now();
@@ -50,6 +58,7 @@ int bench_command(const BenchArgs& args) {
   j["points"] = sim.body().points();
   j["m"] = args.m;
   j["model"] = name_of(args.model);
+  if (args.model == MaterialModel::Rock) j["history_precision"] = name_of(args.history_precision);
   j["bonds"] = bonds;
   j["steps"] = args.steps;
   j["threads"] = omp_get_max_threads();
@@ -58,6 +67,8 @@ int bench_command(const BenchArgs& args) {
   j["force_fraction"] = sim.timings().force_s / (sim.timings().force_s + sim.timings().update_s);
   j["seconds_per_step"] = seconds / args.steps;
   j["setup_s"] = setup_s;  // lattice, stencil, flaw cuts, surface correction, solver state
+  // The CPU time of all threads in it (user + system): what a shared machine inflates less.
+  j["setup_cpu_s"] = setup_cpu_s;
   // Peak resident size (program included) against the estimate summary.json records, and the
   // peak growth from building the body on, per point.
   getrusage(RUSAGE_SELF, &usage);

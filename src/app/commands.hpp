@@ -85,6 +85,7 @@ struct BenchArgs {
   long points = 250000;
   int m = 4, steps = 100, threads = 0;
   MaterialModel model = MaterialModel::Pmb;  // rock: the elastic range, full arithmetic
+  HistoryPrecision history_precision = kDefaultHistoryPrecision;  // rock's history storage
 };
 int bench_command(const BenchArgs& args);
 

@@ -115,6 +115,12 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--model", bench.model, "Bond law")
       ->transform(CLI::CheckedTransformer(models));
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  std::map<std::string, pdp::HistoryPrecision> precisions;
+  for (const auto& name : pdp::names_of<pdp::HistoryPrecision>())
+    precisions[name] = *pdp::enum_named<pdp::HistoryPrecision>(name);
+  bench_cmd->add_option("--history-precision", bench.history_precision,
+                        "Rock law's history storage (material.history_precision)")
+      ->transform(CLI::CheckedTransformer(precisions));
 
   GeometryArgs geo;
   auto* geo_cmd = app.add_subcommand("geometry", "Build the material points of a case and write them, without solving");

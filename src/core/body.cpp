@@ -11,10 +11,21 @@ std::int64_t Body::points() const {
 std::int64_t Body::bonds() const {
   if (csr) return std::int64_t(csr->j.size());
   std::int64_t count = 0;
-  for (std::int64_t i = 0; i < n(); ++i)
-    if (present(i))
+  // Integer sums, the same for any thread count. A cell with no bit set has its whole family.
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (int r = 0; r < lattice.ny; ++r) {
+    const std::vector<std::uint64_t> any = grid.any_broken(r);
+    for (int q = 0; q < lattice.nx; ++q) {
+      const std::int64_t i = std::int64_t(r) * lattice.nx + q;
+      if (!present(i)) continue;
+      if (!((any[q >> 6] >> (q & 63)) & 1)) {
+        count += stencil.size();
+        continue;
+      }
       for_each_bond(i,
                     [&](std::int64_t, std::int64_t, double, double, double, double) { ++count; });
+    }
+  }
   return count;
 }
 

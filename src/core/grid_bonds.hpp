@@ -19,6 +19,16 @@
 
 namespace pdp {
 
+// Word w of a row's column bits (`words` 64-bit words, bit q for column q) shifted by di
+// columns, |di| < 64: its bit q is the row's bit q + di (0 past either end).
+inline std::uint64_t shifted_word(const std::uint64_t* row, std::int64_t words, int di,
+                                  std::int64_t w) {
+  const auto at = [&](std::int64_t v) { return v >= 0 && v < words ? row[v] : std::uint64_t(0); };
+  if (di == 0) return at(w);
+  if (di > 0) return (at(w) >> di) | (at(w + 1) << (64 - di));
+  return (at(w) << -di) | (at(w - 1) >> (64 + di));
+}
+
 struct GridBonds {
   // A stretch of one row's columns [begin, end) that are all regular (first = -1) or all edge
   // cells, the cell at `begin` being edge cell `first`.
@@ -61,6 +71,16 @@ struct GridBonds {
   }
   void set_broken(int k, std::int64_t row, std::int64_t col) {
     words(k, row)[col >> 6] |= std::uint64_t(1) << (col & 63);
+  }
+  // Per column of `row`, as bits in words_per_row words: whether any of the cell's bonds is
+  // broken (for the loops that treat a whole regular family once).
+  std::vector<std::uint64_t> any_broken(std::int64_t row) const {
+    std::vector<std::uint64_t> any(std::size_t(words_per_row), 0);
+    for (int k = 0; k < entries; ++k) {
+      const std::uint64_t* w = words(k, row);
+      for (std::int64_t v = 0; v < words_per_row; ++v) any[v] |= w[v];
+    }
+    return any;
   }
   // The coefficient of entry k of `cell` while intact.
   double intact_coef(int k, std::int64_t cell) const {

@@ -47,16 +47,26 @@ std::vector<double> uniaxial_pd_energy(const Body& body, int axis, double eps) {
     unit[k] = unit_bond_energy(body.c, axis, eps, st.xi_x[k], st.xi_y[k], st.len[k]);
   const Lattice& L = body.lattice;
   const GridBonds& gb = body.grid;
+  // A regular cell with no bond broken sums the same terms in the same order as every other
+  // such cell: that sum once, the loop over entries only where a bit or an edge cell differs.
+  double whole = 0;
+  for (int k = 0; k < st.size(); ++k) whole += unit[k] * gb.entry_coef[k];
 #pragma omp parallel for schedule(static)
-  for (int r = 0; r < L.ny; ++r)
+  for (int r = 0; r < L.ny; ++r) {
+    const std::vector<std::uint64_t> any = gb.any_broken(r);
     for (int q = 0; q < L.nx; ++q) {
       const std::int64_t i = std::int64_t(r) * L.nx + q;
       if (!body.present(i)) continue;
+      if (gb.edge_index[i] < 0 && !((any[q >> 6] >> (q & 63)) & 1)) {
+        w[i] = whole;
+        continue;
+      }
       double sum = 0;
       for (int k = 0; k < st.size(); ++k)
         if (!gb.is_broken(k, r, q)) sum += unit[k] * gb.intact_coef(k, i);
       w[i] = sum;
     }
+  }
   return w;
 }
 
@@ -103,12 +113,27 @@ void correct_grid(Body& body, const SurfaceFactors& g) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i)
     off[i] = body.present(i) && (!any || g.gx[i] != gx || g.gy[i] != gy || old.edge_index[i] >= 0);
+  // edge = present and off within the stencil (own cell included), row by row in words of
+  // column bits: the stencil's shifts of the off bits or'ed together.
+  const std::int64_t W = old.words_per_row;
+  std::vector<std::uint64_t> off_bits(std::size_t(L.ny * W), 0);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!body.present(i)) continue;
-    bool e = off[i];
-    for (int k = 0; k < K && !e; ++k) e = off[i + body.offset[k]];
-    edge[i] = e;
+  for (int r = 0; r < L.ny; ++r)
+    for (int q = 0; q < L.nx; ++q)
+      if (off[std::int64_t(r) * L.nx + q]) off_bits[r * W + (q >> 6)] |= std::uint64_t(1) << (q & 63);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < L.ny; ++r) {
+    std::vector<std::uint64_t> near(off_bits.begin() + r * W, off_bits.begin() + (r + 1) * W);
+    for (int k = 0; k < K; ++k) {
+      const int rr = r + st.dj[k];
+      if (rr < 0 || rr >= L.ny) continue;
+      for (std::int64_t w = 0; w < W; ++w)
+        near[w] |= shifted_word(off_bits.data() + rr * W, W, st.di[k], w);
+    }
+    for (int q = 0; q < L.nx; ++q) {
+      const std::int64_t i = std::int64_t(r) * L.nx + q;
+      edge[i] = body.present(i) && ((near[q >> 6] >> (q & 63)) & 1);
+    }
   }
   GridBonds& gb = body.grid;
   for (int k = 0; k < K; ++k) {

@@ -145,8 +145,9 @@ struct FloatExtremes {
 // 16 bits per extreme (README "Speed and memory"): below s1t (above s1c) the extreme does not
 // change the law, so code 0 stands for "not past the linear band" (decoded as 0) and codes
 // 1..kTop step evenly through (s1t, st] (and [sc, s1c)); kTop + 1 decodes past st, as a broken
-// bond's history may. A code is the largest whose stretch does not exceed the extreme, so it
-// understates it by less than one step, (st - s1t)/kTop. Only a bond unloading or reloading
+// bond's history may. A code is the largest whose stretch does not exceed the extreme, less a
+// guard of at most kTop 2^-20 < 1/15 of a step (shrunk_inverse), so it understates the extreme
+// by less than 1.07 steps of (st - s1t)/kTop. Only a bond unloading or reloading
 // below its extreme sees the difference: one loading past it reads the current stretch.
 // The two codes share one 32-bit word (tensile low, compressive high): g++ 12 vectorises the
 // force loop with 32-bit integers beside the doubles, not with 16-bit ones.
@@ -157,30 +158,35 @@ struct Q16Extremes {
   static constexpr double kTop = 65534;
   double s1t, dt, inv_dt;  // tensile code q stands for s1t + q dt
   double s1c, dc, inv_dc;  // compressive: s1c + q dc, dc < 0
+  // 1/step shrunk by a relative eps, so that the truncated quotient is never one code too far
+  // however it rounds: with u = 2^-53, q d <= (s - s1)(1 - eps)(1 + 6u), and decode(q) <= s
+  // holds once (s - s1)(eps - 6u) exceeds the last rounding, u s. For q >= 1, s - s1 >= d, and
+  // s/d <= 1 + kTop s2/(s2 - s1): eps = 1e-15 kTop s2/(s2 - s1), at least 2^-20, is ample.
+  static double shrunk_inverse(double s1, double s2) {
+    const double eps = std::max(0x1p-20, 1e-15 * kTop * std::abs(s2 / (s2 - s1)));
+    return kTop / (s2 - s1) * (1.0 - eps);
+  }
   explicit Q16Extremes(const RockEnvelope& e)
       : s1t(e.s1t),
         dt((e.st - e.s1t) / kTop),
-        inv_dt(kTop / (e.st - e.s1t)),
+        inv_dt(shrunk_inverse(e.s1t, e.st)),
         s1c(e.s1c),
         dc((e.sc - e.s1c) / kTop),
-        inv_dc(kTop / (e.sc - e.s1c)) {}
+        inv_dc(shrunk_inverse(e.s1c, e.sc)) {}
   static std::uint32_t tensile(const History& h) { return h.codes & 0xffffu; }
   static std::uint32_t compressive(const History& h) { return h.codes >> 16; }
   // Arithmetic only, no select with arithmetic in an arm (see the top of this file).
   static double decode(double q, double s1, double d) { return double(q != 0.0) * s1 + q * d; }
   // The largest code whose stretch lies no farther from zero than s (0 within the band): the
-  // truncated quotient, one less where the quotient's rounding overshot (never code 0, which
-  // decodes to 0). In doubles up to the one conversion, so that g++ vectorises it.
-  static std::uint32_t encode(double s, double s1, double d, double inv_d) {
-    const double q = std::trunc(std::min(std::max((s - s1) * inv_d, 0.0), kTop + 1));
-    const double over = double(std::abs(decode(q, s1, d)) > std::abs(s));
-    return std::uint32_t(std::int32_t(q - over));
+  // truncated (shrunk) quotient, in doubles up to the one conversion so that g++ vectorises it.
+  static std::uint32_t encode(double s, double s1, double inv_d) {
+    return std::uint32_t(std::int32_t(std::min(std::max((s - s1) * inv_d, 0.0), kTop + 1)));
   }
   double smax(const History& h) const { return decode(double(tensile(h)), s1t, dt); }
   double smin(const History& h) const { return decode(double(compressive(h)), s1c, dc); }
   void record(History& h, double s) const {
-    const std::uint32_t t = std::max(tensile(h), encode(s, s1t, dt, inv_dt));
-    const std::uint32_t c = std::max(compressive(h), encode(s, s1c, dc, inv_dc));
+    const std::uint32_t t = std::max(tensile(h), encode(s, s1t, inv_dt));
+    const std::uint32_t c = std::max(compressive(h), encode(s, s1c, inv_dc));
     h.codes = t | c << 16;
   }
 };

@@ -90,7 +90,8 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
 
   // Bonds: every cell regular with the coefficient V_j beta of its entry (V_j is the same for
   // every present cell), broken where the neighbour is absent or a flaw cuts the bond; absent
-  // cells have all their slots broken, so that the force loop skips them.
+  // cells have all their slots broken, so that the force loop skips them. Row by row in whole
+  // words: the broken bits of entry k are "not both present", from the rows' presence bits.
   const Stencil& st = body.stencil;
   const int K = st.size();
   body.offset.resize(K);
@@ -98,29 +99,58 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
   GridBonds& gb = body.grid;
   gb.reset(K, L.ny, L.nx);
   for (int k = 0; k < K; ++k) gb.entry_coef[k] = volume * st.beta[k];
+  const std::int64_t W = gb.words_per_row;
+  std::vector<std::uint64_t> present_bits(std::size_t(L.ny * W), 0);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < L.ny; ++r)
+    for (int q = 0; q < L.nx; ++q)
+      if (body.present(std::int64_t(r) * L.nx + q))
+        present_bits[r * W + (q >> 6)] |= std::uint64_t(1) << (q & 63);
+  // Bit q: whether cell q + di of row `row` is present.
+  const auto shifted = [&](int row, int di, std::int64_t w) -> std::uint64_t {
+    return row < 0 || row >= L.ny ? 0 : shifted_word(present_bits.data() + row * W, W, di, w);
+  };
+  const std::uint64_t last = L.nx % 64 == 0 ? ~std::uint64_t(0) : (std::uint64_t(1) << (L.nx % 64)) - 1;
+  // A whole family's volume, summed in entry order as every other family is.
+  double whole_volume = 0;
+  for (int k = 0; k < K; ++k) whole_volume += gb.entry_coef[k];
+  // Flaw cuts only for cells whose bonds can reach the flaws' bounding box (cuts() rejects
+  // every other bond by that box), so a flawed body costs what an intact one does elsewhere.
+  const auto fb = flaws.bbox();
+  const double near = (st.reach + 1) * dx;
   body.family_volume.assign(n, 0.0);
   std::int64_t prebroken = 0;
 #pragma omp parallel for schedule(dynamic, 16) reduction(+ : prebroken)
-  for (int r = 0; r < L.ny; ++r)
+  for (int r = 0; r < L.ny; ++r) {
+    for (int k = 0; k < K; ++k) {
+      std::uint64_t* words = gb.words(k, r);
+      for (std::int64_t w = 0; w < W; ++w) {
+        const std::uint64_t both = present_bits[r * W + w] & shifted(r + st.dj[k], st.di[k], w);
+        words[w] = ~both & (w == W - 1 ? last : ~std::uint64_t(0));
+      }
+    }
+    const std::vector<std::uint64_t> any = gb.any_broken(r);  // cells with an absent neighbour
+    const bool rows_near = !flaws.empty() && L.y(r) + near >= fb[2] && L.y(r) - near <= fb[3];
     for (int q = 0; q < L.nx; ++q) {
       const std::int64_t i = std::int64_t(r) * L.nx + q;
-      if (!body.present(i)) {
-        for (int k = 0; k < K; ++k) gb.set_broken(k, r, q);
-        continue;
+      if (!body.present(i)) continue;
+      if (!((any[q >> 6] >> (q & 63)) & 1)) {
+        body.family_volume[i] = whole_volume;
+      } else {
+        for (int k = 0; k < K; ++k)
+          if (!gb.is_broken(k, r, q)) body.family_volume[i] += gb.entry_coef[k];
       }
+      if (!rows_near || L.x(q) + near < fb[0] || L.x(q) - near > fb[1]) continue;
       for (int k = 0; k < K; ++k) {
+        if (gb.is_broken(k, r, q)) continue;  // absent neighbour
         const std::int64_t j = i + body.offset[k];
-        if (!body.present(j)) {
-          gb.set_broken(k, r, q);
-          continue;
-        }
-        body.family_volume[i] += gb.entry_coef[k];
-        if (!flaws.empty() && flaws.cuts(body.x[i], body.y[i], body.x[j], body.y[j])) {
+        if (flaws.cuts(body.x[i], body.y[i], body.x[j], body.y[j])) {
           ++prebroken;
           gb.set_broken(k, r, q);
         }
       }
     }
+  }
   body.prebroken = prebroken;
   gb.index_edges(std::vector<std::uint8_t>(n, 0), L.pad);
 }

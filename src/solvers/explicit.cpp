@@ -12,13 +12,34 @@ ExplicitIntegrator::ExplicitIntegrator(const Body& body, const Load& load, doubl
 
 double ExplicitIntegrator::stable_dt(const Body& body, double density) {
   const std::int64_t n = body.n();
-  double worst = 0;
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!body.present(i)) continue;
+  const auto family_sum = [&](std::int64_t i) {
     double sum = 0;
     body.for_each_bond(i, [&](std::int64_t, std::int64_t, double, double, double len, double,
                               double coef) { sum += body.c * coef / len; });
-    worst = std::max(worst, sum);
+    return sum;
+  };
+  double worst = 0;
+  // max is exact, so the result does not depend on the thread count.
+  if (body.is_mesh()) {
+#pragma omp parallel for schedule(static) reduction(max : worst)
+    for (std::int64_t i = 0; i < n; ++i) worst = std::max(worst, family_sum(i));
+  } else {
+    // A regular cell with no bond broken sums the entries' constants in the order every family
+    // does: that sum once.
+    const GridBonds& gb = body.grid;
+    const Lattice& L = body.lattice;
+    double whole = 0;
+    for (int k = 0; k < gb.entries; ++k) whole += body.c * gb.entry_coef[k] / body.stencil.len[k];
+#pragma omp parallel for schedule(static) reduction(max : worst)
+    for (int r = 0; r < L.ny; ++r) {
+      const std::vector<std::uint64_t> any = gb.any_broken(r);
+      for (int q = 0; q < L.nx; ++q) {
+        const std::int64_t i = std::int64_t(r) * L.nx + q;
+        if (!body.present(i)) continue;
+        const bool regular = gb.edge_index[i] < 0 && !((any[q >> 6] >> (q & 63)) & 1);
+        worst = std::max(worst, regular ? whole : family_sum(i));
+      }
+    }
   }
   return worst > 0 ? std::sqrt(2.0 * density / worst) : std::numeric_limits<double>::infinity();
 }

@@ -15,8 +15,7 @@ template <BondLaw Law>
 class BondForces final : public ForceModel {
  public:
   BondForces(Law law, Body& body) : law_(law), body_(body) {
-    if constexpr (Law::kHasHistory)
-      hist_.assign(std::size_t(body.bond_slots()), typename Law::History{});
+    if constexpr (Law::kHasHistory) hist_ = zeroed_history<typename Law::History>(body.bond_slots());
   }
   std::int64_t compute(Fields& f) override { return internal_forces(body_, law_, hist_, f); }
   std::int64_t trial(Fields& f) override { return internal_forces<false>(body_, law_, hist_, f); }

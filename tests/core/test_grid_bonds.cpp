@@ -120,6 +120,43 @@ TEST(GridBonds, CoefficientsEqualThePerBondArrayOnAFlawedCorrectedBody) {
   EXPECT_LT(body.grid.edge_cells, body.points());
 }
 
+// The setup's word-wise and whole-family shortcuts (model/build_body.cpp, Body::bonds,
+// ExplicitIntegrator::stable_dt) give what the plain per-bond loops give, bitwise: family
+// volumes, flaw cuts, the bond count and the stable time step.
+TEST(GridBonds, SetupEqualsThePlainPerBondLoopsOnAFlawedCorrectedBody) {
+  const Case c = flawed_case();
+  const Body body = body_of(c);
+  const auto geo = case_geometry(c);
+  const Stencil& st = body.stencil;
+  std::int64_t bonds = 0, cut = 0, differ = 0;
+  double worst = 0;
+  // The products first, so that g++ cannot fuse them into the sums (the setup adds rounded
+  // V_j beta, as the per-bond loop always did).
+  std::vector<double> vb(st.size());
+  const double volume = c.grid.dx * c.grid.dx * c.specimen.thickness;  // V_j of every cell
+  for (int k = 0; k < st.size(); ++k) vb[k] = volume * st.beta[k];
+  for (std::int64_t i = 0; i < body.n(); ++i) {
+    if (!body.present(i)) continue;
+    double family = 0, sum = 0;
+    for (int k = 0; k < st.size(); ++k) {
+      const std::int64_t j = i + body.offset[k];
+      if (!body.present(j)) continue;
+      ++bonds;
+      family += vb[k];
+      cut += geo.flaws.cuts(body.x[i], body.y[i], body.x[j], body.y[j]);
+      sum += body.c * body.bond_coef(k * body.n() + i) / st.len[k];
+    }
+    differ += std::memcmp(&family, &body.family_volume[i], sizeof family) != 0;
+    worst = std::max(worst, sum);
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(cut, 0);
+  EXPECT_EQ(body.prebroken, cut);
+  EXPECT_EQ(body.bonds(), bonds);
+  EXPECT_EQ(ExplicitIntegrator::stable_dt(body, c.material.density),
+            std::sqrt(2.0 * c.material.density / worst));
+}
+
 TEST(GridBonds, CoefficientsEqualThePerBondArrayUncorrectedAndPerturbed) {
   Case c = flawed_case();
   c.solver.surface_correction = false;

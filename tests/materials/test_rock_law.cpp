@@ -37,8 +37,8 @@ TEST_P(RockLawTest, IrreversibleLoadsAlongTheEnvelope) {
     EXPECT_FALSE(irr.breaks(s, h));
     EXPECT_NEAR(irr.damage(s, h), env.alpha(s), 1e-14) << s;
     EXPECT_LE(irr.s_max(h), s);  // the storage never overstates the extreme
-    // and is within one code of it past the linear band (0 inside it)
-    EXPECT_GE(irr.s_max(h), s <= env.s1t ? 0.0 : s - irr.store.dt);
+    // and is within one code (and its guard) of it past the linear band (0 inside it)
+    EXPECT_GE(irr.s_max(h), s <= env.s1t ? 0.0 : s - 1.07 * irr.store.dt);
     EXPECT_NEAR(irr.work_over_c(s, h), env.work_over_c(s), 1e-12 * env.work_over_c(s)) << s;
   }
   EXPECT_EQ(irr.s_min(h), 0.0);
@@ -189,8 +189,9 @@ TEST(RockIrreversibleLaw, FloatHistoryRoundsInward) {
   EXPECT_EQ(Store::inward(0.0), 0.0f);
 }
 
-// The 16-bit History: each extreme's code decodes to the largest code stretch no farther from
-// zero than it, 0 inside the linear band, and past the fracture stretch once beyond st + step.
+// The 16-bit History: each extreme's code decodes to a code stretch no farther from zero than it
+// and within one code and its guard, 0 inside the linear band, and past the fracture stretch
+// once beyond st + one code and its guard.
 TEST_P(RockLawTest, Q16HistoryRoundsInwardWithinOneCode) {
   const Q16Extremes q(env);
   for (int i = 0; i <= 200000; ++i) {
@@ -206,13 +207,19 @@ TEST_P(RockLawTest, Q16HistoryRoundsInwardWithinOneCode) {
     }
     ASSERT_LE(smax, std::max(s, 0.0)) << s;  // never overstated
     ASSERT_GE(smin, std::min(s, 0.0)) << s;
-    if (s > env.s1t + q.dt && s < env.st + q.dt) {
-      ASSERT_GT(smax, s - q.dt) << s;  // within one code
+    const double gt = 1.07 * q.dt, gc = 1.07 * q.dc;  // one code and its guard
+    if (s > env.s1t + gt && s < env.st + q.dt) {
+      ASSERT_GT(smax, s - gt) << s;
     }
-    if (s < env.s1c + q.dc && s > env.sc + q.dc) {
-      ASSERT_LT(smin, s - q.dc) << s;
+    if (s < env.s1c + gc && s > env.sc + q.dc) {
+      ASSERT_LT(smin, s - gc) << s;
     }
-    ASSERT_EQ(irr.broken(smax, smin), s > env.st + q.dt || s < env.sc + q.dc) << s;
+    if (s <= env.st + q.dt && s >= env.sc + q.dc) {
+      ASSERT_FALSE(irr.broken(smax, smin)) << s;
+    }
+    if (s > env.st + gt || s < env.sc + gc) {
+      ASSERT_TRUE(irr.broken(smax, smin)) << s;
+    }
   }
   // Codes only grow: a smaller stretch later leaves the extreme as it was.
   Q16Extremes::History h;
