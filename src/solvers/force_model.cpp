@@ -16,8 +16,7 @@ template <BondLaw Law>
 class BondForces final : public ForceModel {
  public:
   BondForces(Law law, Body& body) : law_(law), body_(body) {
-    if constexpr (Law::kHasHistory)
-      hist_.assign(std::size_t(body.bond_slots()), typename Law::History{});
+    if constexpr (Law::kHasHistory) hist_ = zeroed_history<typename Law::History>(body.bond_slots());
   }
   // On a strip the halo's displacements are fetched first and the break counts summed over
   // the strips (core/comm.hpp); on one rank both are nothing.
@@ -51,13 +50,26 @@ class BondForces final : public ForceModel {
   HistoryArray<typename Law::History> hist_;
 };
 
+template <class Law>
+std::unique_ptr<ForceModel> make(const MaterialSpec& material, Body& body) {
+  return std::make_unique<BondForces<Law>>(Law(material), body);
+}
+
 }  // namespace
 
 std::unique_ptr<ForceModel> make_force_model(const MaterialSpec& material, Body& body) {
   if (material.model == MaterialModel::Rock) {
     if (material.history == History::Elastic)
       return std::make_unique<BondForces<RockElasticLaw>>(RockElasticLaw(material), body);
-    return std::make_unique<BondForces<RockIrreversibleLaw>>(RockIrreversibleLaw(material), body);
+    switch (material.history_precision) {
+      case HistoryPrecision::Q16:
+        return make<RockIrreversibleLaw<HistoryPrecision::Q16>>(material, body);
+      case HistoryPrecision::Fp32:
+        return make<RockIrreversibleLaw<HistoryPrecision::Fp32>>(material, body);
+      case HistoryPrecision::Fp64:
+        break;
+    }
+    return make<RockIrreversibleLaw<HistoryPrecision::Fp64>>(material, body);
   }
   return std::make_unique<BondForces<PmbLaw>>(PmbLaw{material.s0}, body);
 }
