@@ -132,8 +132,9 @@ int main(int argc, char** argv) {
   std::map<std::string, pdp::HistoryPrecision> precisions;
   for (const auto& name : pdp::names_of<pdp::HistoryPrecision>())
     precisions[name] = *pdp::enum_named<pdp::HistoryPrecision>(name);
-  bench_cmd->add_option("--history-precision", bench.history_precision,
-                        "Rock law's history storage (material.history_precision)")
+  bench_cmd
+      ->add_option("--history-precision", bench.history_precision,
+                   "Rock law's history storage (material.history_precision)")
       ->transform(CLI::CheckedTransformer(precisions));
 
   GeometryArgs geo;

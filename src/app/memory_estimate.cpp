@@ -92,8 +92,8 @@ double bond_bytes(const Case& kase) {
       kase.material.model == MaterialModel::Rock && kase.material.history != History::Elastic;
   const double bond = kase.grid.kind == GridKind::Mesh ? 8 + 4 + 4 * 8 + 4 : 1.0 / 8;
   const double extreme = kase.material.history_precision == HistoryPrecision::Q16    ? 2
-                        : kase.material.history_precision == HistoryPrecision::Fp32 ? 4
-                                                                                    : 8;
+                         : kase.material.history_precision == HistoryPrecision::Fp32 ? 4
+                                                                                     : 8;
   return bond + (history ? 2 * extreme : 0);
 }
 

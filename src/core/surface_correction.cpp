@@ -120,7 +120,8 @@ void correct_grid(Body& body, const SurfaceFactors& g) {
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < L.ny; ++r)
     for (int q = 0; q < L.nx; ++q)
-      if (off[std::int64_t(r) * L.nx + q]) off_bits[r * W + (q >> 6)] |= std::uint64_t(1) << (q & 63);
+      if (off[std::int64_t(r) * L.nx + q])
+        off_bits[r * W + (q >> 6)] |= std::uint64_t(1) << (q & 63);
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < L.ny; ++r) {
     std::vector<std::uint64_t> near(off_bits.begin() + r * W, off_bits.begin() + (r + 1) * W);

@@ -192,9 +192,9 @@ struct Q16Extremes {
 };
 
 template <HistoryPrecision P>
-using ExtremeStore =
-    std::conditional_t<P == HistoryPrecision::Q16, Q16Extremes,
-                       FloatExtremes<std::conditional_t<P == HistoryPrecision::Fp32, float, double>>>;
+using ExtremeStore = std::conditional_t<
+    P == HistoryPrecision::Q16, Q16Extremes,
+    FloatExtremes<std::conditional_t<P == HistoryPrecision::Fp32, float, double>>>;
 
 // The default (docs/model.md §3.2 "irreversible"): each sign keeps its own extreme stretch; inside
 // its envelope a bond unloads and reloads along the secant through that extreme, so damage never

@@ -110,7 +110,8 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
   const auto shifted = [&](int row, int di, std::int64_t w) -> std::uint64_t {
     return row < 0 || row >= L.ny ? 0 : shifted_word(present_bits.data() + row * W, W, di, w);
   };
-  const std::uint64_t last = L.nx % 64 == 0 ? ~std::uint64_t(0) : (std::uint64_t(1) << (L.nx % 64)) - 1;
+  const std::uint64_t last =
+      L.nx % 64 == 0 ? ~std::uint64_t(0) : (std::uint64_t(1) << (L.nx % 64)) - 1;
   // A whole family's volume, summed in entry order as every other family is.
   double whole_volume = 0;
   for (int k = 0; k < K; ++k) whole_volume += gb.entry_coef[k];

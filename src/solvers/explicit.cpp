@@ -31,7 +31,7 @@ double ExplicitIntegrator::stable_dt(const Body& body, double density) {
     const Lattice& L = body.lattice;
     double whole = 0;
     for (int k = 0; k < gb.entries; ++k) whole += body.c * gb.entry_coef[k] / body.stencil.len[k];
-    // Only the interior's rows: on a strip the halo belongs to the neighbours.
+      // Only the interior's rows: on a strip the halo belongs to the neighbours.
 #pragma omp parallel for schedule(static) reduction(max : worst)
     for (int r = int(body.interior_begin() / L.nx); r < int(body.interior_end() / L.nx); ++r) {
       const std::vector<std::uint64_t> any = gb.any_broken(r);

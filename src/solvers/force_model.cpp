@@ -16,7 +16,8 @@ template <BondLaw Law>
 class BondForces final : public ForceModel {
  public:
   BondForces(Law law, Body& body) : law_(law), body_(body) {
-    if constexpr (Law::kHasHistory) hist_ = zeroed_history<typename Law::History>(body.bond_slots());
+    if constexpr (Law::kHasHistory)
+      hist_ = zeroed_history<typename Law::History>(body.bond_slots());
   }
   // On a strip the halo's displacements are fetched first and the break counts summed over
   // the strips (core/comm.hpp); on one rank both are nothing.

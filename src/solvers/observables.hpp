@@ -26,7 +26,7 @@ PointObservables point_observables(const Body& body, const Law& law,
   if (want_energy) out.energy.assign(n, 0.0);
   if (!want_damage && !want_bond_damage && !want_energy) return out;
 
-  // The interior only: a strip's halo rows have neighbours beyond it (and are its neighbour's).
+    // The interior only: a strip's halo rows have neighbours beyond it (and are its neighbour's).
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = body.interior_begin(); i < body.interior_end(); ++i) {
     if (!body.present(i) || body.family_volume[i] <= 0) continue;

@@ -140,7 +140,8 @@ TEST(CrackMetrics, DamageAtTractionLoadedEdgesIsNoInitiation) {
   in.horizon = 3 * kDx;
   const int nx = int(std::lround(kW / kDx)), ny = int(std::lround(kH / kDx));
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) in.x.emplace_back(-kW / 2 + (i + 0.5) * kDx, -kH / 2 + (j + 0.5) * kDx);
+    for (int i = 0; i < nx; ++i)
+      in.x.emplace_back(-kW / 2 + (i + 0.5) * kDx, -kH / 2 + (j + 0.5) * kDx);
   in.region.assign(in.x.size(), 1);
   in.frames.push_back({0, 0.0, std::vector<double>(in.x.size(), 0.0)});
   in.peak_stress_MPa = 10.0;
@@ -154,7 +155,8 @@ TEST(CrackMetrics, DamageAtTractionLoadedEdgesIsNoInitiation) {
       edges.damage[i] = 1.0;
   in.frames.push_back(edges);
   FrameDamage tip = frame(in, 200, -10.0, {{mm(5.2, 5.2), mm(5.2, 25)}});
-  for (std::size_t i = 0; i < in.x.size(); ++i) tip.damage[i] = std::max(tip.damage[i], edges.damage[i]);
+  for (std::size_t i = 0; i < in.x.size(); ++i)
+    tip.damage[i] = std::max(tip.damage[i], edges.damage[i]);
   in.frames.push_back(tip);
   const Metrics m = compute_metrics(in);
   ASSERT_TRUE(m.initiation);

@@ -84,7 +84,7 @@ TEST(Strip, StripsSplitTheInteriorAndHoldTheWholeBodysCells) {
 TEST(Strip, OwnedRowsComputeBitwiseAsTheWholeBody) {
   const Case c = flawed_case(3);
   Body whole = body_of(c);
-  const RockIrreversibleLaw law(c.material);
+  const RockIrreversibleLaw<> law(c.material);
   // Stretched along x in the upper half: bonds break there and not below.
   auto displace = [](const Body& b, Fields& f) {
     for (std::int64_t i = 0; i < b.n(); ++i) f.ux[i] = (b.y[i] > 0 ? 4e-3 : 2e-4) * b.x[i];
@@ -96,7 +96,7 @@ TEST(Strip, OwnedRowsComputeBitwiseAsTheWholeBody) {
   }
   Fields fw(whole.n());
   displace(whole, fw);
-  HistoryArray<RockIrreversibleLaw::History> hw(std::size_t(whole.bond_slots()));
+  auto hw = zeroed_history<RockIrreversibleLaw<>::History>(whole.bond_slots());
   const std::int64_t broken = internal_forces(whole, law, hw, fw);
   ASSERT_GT(broken, 100);
   const PointObservables ow = point_observables(whole, law, hw, fw, true, false, true);
@@ -109,7 +109,7 @@ TEST(Strip, OwnedRowsComputeBitwiseAsTheWholeBody) {
       const std::int64_t c0 = std::int64_t(s.strip.row0) * s.lattice.nx;
       Fields fs(s.n());
       displace(s, fs);  // halo included: what the exchange fills in
-      HistoryArray<RockIrreversibleLaw::History> hs(std::size_t(s.bond_slots()));
+      auto hs = zeroed_history<RockIrreversibleLaw<>::History>(s.bond_slots());
       broken_sum += internal_forces(s, law, hs, fs);
       const PointObservables os = point_observables(s, law, hs, fs, true, false, true);
       for (std::int64_t i = s.interior_begin(); i < s.interior_end(); ++i) {
