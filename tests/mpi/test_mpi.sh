@@ -62,7 +62,7 @@ exit 0
 fi
 
 # 3. Stopped under MPI (SIGTERM to each rank), resumed on the same N: as the serial run.
-sed -i -e 's/^steps = .*/steps = 1500/' -e 's/^every = .*/every = 300/' "$work/case.toml"
+sed -i -e 's/^steps = .*/steps = 3000/' -e 's/^every = .*/every = 300/' "$work/case.toml"
 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/long"
 mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/stopped" &
 launcher=$!
@@ -70,9 +70,13 @@ for _ in $(seq 1 600); do
   [ -s "$work/stopped/frames/frame_000300.pvtu" ] && break
   sleep 0.05
 done
-# The ranks themselves (this launcher's children): mpirun kills its ranks soon after passing a
-# SIGTERM on, and a background job ignores SIGINT (Ctrl-C on mpirun works: it passes it on).
-for pid in $(pgrep -P "$launcher"); do kill -TERM "$pid"; done
+# The ranks themselves, found by name and output folder: $launcher is the subshell running
+# mpirun, not the ranks. mpirun kills its ranks soon after passing a SIGTERM on (on a quiet
+# machine before they checkpoint), and a background job ignores SIGINT (Ctrl-C on mpirun works).
+# (Their process name is "exe": pdpipe re-executes itself once at start, src/app/main.cpp.)
+for pid in $(pgrep -f -- "-o $work/stopped"); do
+  [ "$(tr '\0' '\n' < "/proc/$pid/cmdline" 2>/dev/null | head -n 1)" = "$pdpipe" ] && kill -TERM "$pid"
+done
 wait "$launcher" || true
 [ -s "$work/stopped/checkpoint_r0.bin" ] && [ -s "$work/stopped/checkpoint_r1.bin" ] ||
   fail "no per-rank checkpoints after SIGTERM: $(ls "$work/stopped"), last row $(tail -n 1 "$work/stopped/response.csv")"
