@@ -223,13 +223,15 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   };
 
   catch_stop_signals();
+  // From here on everything is in loop_s, the reference frame too: wall_s = setup + loop is
+  // then the sum of timing_s's parts (output included).
+  const auto t_loop = clock::now();
   if (!args.resume)
     write_frame_of(StepRecord{});  // the reference state; response.csv starts at step 1
 
   const int first = sim->step(), last = kase.solver.steps;
   const double checkpoint_every_s = 60 * checkpoint_minutes(args, kase.output.checkpoint_minutes);
   Progress progress(kase.name, first, last, args.quiet || !lead);
-  const auto t_loop = clock::now();
   // The first frame after the start is checkpointed at once (a crash in the first minutes then
   // loses at most one frame interval), and then every checkpoint_every_s.
   bool checkpointed = false;

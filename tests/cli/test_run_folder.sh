@@ -175,4 +175,19 @@ grep -q '"memory_estimate_bytes"' "$work/full/summary.json" || fail "summary.jso
 # 7. meshio reads every frame of a run (numbers only in their field data).
 check_readable "$work/full" || fail "meshio cannot read the frames"
 
+# 8. summary.json's wall_s is the sum of its timing_s parts (communication lies within force and
+# update). A run whose frames dominate: the reference frame once fell outside wall_s, which then
+# came out below the output time alone.
+sed -e 's/^steps = .*/steps = 2/' -e 's/^every = .*/every = 1/' -e 's/^dx = .*/dx = 0.5e-3/' \
+    "$src/cases/paper/4.1-intact-compression-coarse.toml" > "$work/frames.toml"
+run "$work/frames.toml" -o "$work/frames"
+"$py" - "$work/frames/summary.json" <<'PY' || fail "wall_s is not the sum of timing_s"
+import json, sys
+s = json.load(open(sys.argv[1]))
+t = s["timing_s"]
+parts = t["setup"] + t["force"] + t["update"] + t["output"] + t["other"]
+assert t["output"] > t["setup"] + t["force"], t  # the frames dominate, or the test is void
+assert abs(parts - s["wall_s"]) <= 1e-6 * s["wall_s"], (parts, s["wall_s"], t)
+PY
+
 echo "1 passed, 0 failed"
