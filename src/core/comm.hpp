@@ -41,6 +41,9 @@ void ordered_sums(const std::vector<double>& items, int width, double* totals);
 std::int64_t sum(std::int64_t v);
 double min(double v);
 bool any(bool v);
+std::vector<double> gather(const std::vector<double>& mine);
+void scatter(const std::vector<double>& all, std::vector<double>& mine);
+std::int64_t offset(std::int64_t count);
 }  // namespace detail
 
 // Fills the halo rows of a and b (per-cell arrays of a strip) from the neighbouring strips.
@@ -65,6 +68,22 @@ inline std::int64_t sum(const Strip& s, std::int64_t v) { return s.split() ? det
 inline double min(const Strip& s, double v) { return s.split() ? detail::min(v) : v; }
 // True on every rank when it is true on one: decisions taken from the clock or a signal.
 inline bool any(const Strip& s, bool v) { return s.split() ? detail::any(v) : v; }
+
+// Vectors split over the ranks in rank order (items of the owned rows, whole-body order), for
+// work done on rank 0 alone (the Newton preconditioner's factor, solvers/newton_krylov.cpp).
+// gather: rank 0 gets every rank's `mine`, concatenated in rank order; the others get nothing.
+inline std::vector<double> gather(const Strip& s, const std::vector<double>& mine) {
+  return s.split() ? detail::gather(mine) : mine;
+}
+// scatter: the inverse, each rank's `mine` (sized by it) filled from rank 0's `all`.
+inline void scatter(const Strip& s, const std::vector<double>& all, std::vector<double>& mine) {
+  if (s.split()) return detail::scatter(all, mine);
+  mine = all;
+}
+// The sum of `count` over the lower ranks: where this rank's items start in the whole order.
+inline std::int64_t offset(const Strip& s, std::int64_t count) {
+  return s.split() ? detail::offset(count) : 0;
+}
 
 }  // namespace comm
 }  // namespace pdp

@@ -145,6 +145,46 @@ bool any(bool v) {
   return out != 0;
 }
 
+namespace {
+// The item counts of every rank and where each starts, on rank 0 (empty elsewhere).
+void layout(int mine, std::vector<int>& counts, std::vector<int>& displs) {
+  int ranks = 1, me = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  counts.assign(me == 0 ? ranks : 0, 0);
+  displs.assign(me == 0 ? ranks : 0, 0);
+  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  for (std::size_t r = 1; r < counts.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
+}
+}  // namespace
+
+std::vector<double> gather(const std::vector<double>& mine) {
+  const Clocked clock;
+  std::vector<int> counts, displs;
+  layout(int(mine.size()), counts, displs);
+  std::vector<double> all(counts.empty() ? 0 : std::size_t(displs.back() + counts.back()));
+  MPI_Gatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+              MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return all;
+}
+
+void scatter(const std::vector<double>& all, std::vector<double>& mine) {
+  const Clocked clock;
+  std::vector<int> counts, displs;
+  layout(int(mine.size()), counts, displs);
+  MPI_Scatterv(all.data(), counts.data(), displs.data(), MPI_DOUBLE, mine.data(), int(mine.size()),
+               MPI_DOUBLE, 0, MPI_COMM_WORLD);
+}
+
+std::int64_t offset(std::int64_t count) {
+  const Clocked clock;
+  std::int64_t below = 0;  // MPI_Exscan leaves rank 0's undefined
+  MPI_Exscan(&count, &below, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  return me == 0 ? 0 : below;
+}
+
 }  // namespace detail
 
 }  // namespace pdp::comm

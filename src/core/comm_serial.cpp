@@ -28,6 +28,9 @@ void ordered_sums(const std::vector<double>&, int, double*) { no_mpi(); }
 std::int64_t sum(std::int64_t) { no_mpi(); }
 double min(double) { no_mpi(); }
 bool any(bool) { no_mpi(); }
+std::vector<double> gather(const std::vector<double>&) { no_mpi(); }
+void scatter(const std::vector<double>&, std::vector<double>&) { no_mpi(); }
+std::int64_t offset(std::int64_t) { no_mpi(); }
 }  // namespace detail
 
 }  // namespace pdp::comm

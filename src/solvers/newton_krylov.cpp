@@ -10,6 +10,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include "core/comm.hpp"
 #include "solvers/residual.hpp"
 
 namespace pdp {
@@ -24,12 +25,6 @@ constexpr int kBacktracks = 8;      // halvings of the line search
 constexpr double kArmijo = 1e-4;    // sufficient decrease of |R|
 constexpr double kShift = 1e-8;     // of the mean diagonal: rigid motions stay solvable
 constexpr std::int64_t kMeshBlock = 4096;
-
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;  // serial: the same sum for any thread count
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
 }  // namespace
 
 // The factor P A P^T = L D L^T is computed in double (a near-rigid mode has a pivot of
@@ -80,11 +75,41 @@ NewtonKrylov::NewtonKrylov(const Body& body, const Load& load)
     : body_(body), load_(load), factor_(std::make_unique<Factor>()), work_(body.n()) {
   const auto& mx = load.free_x();
   const auto& my = load.free_y();
-  for (std::int64_t i = 0; i < body.n(); ++i) {
+  for (std::int64_t i = body.interior_begin(); i < body.interior_end(); ++i) {
     if (!body.present(i)) continue;
     if (mx[i] != 0.0) dof_.push_back(2 * i), weight_.push_back(body.volume[i]);
     if (my[i] != 0.0) dof_.push_back(2 * i + 1), weight_.push_back(body.volume[i]);
   }
+  // Partial sums of the dot products per block of points (a lattice row), in block order.
+  const std::int64_t block = body.is_mesh() ? kMeshBlock : body.lattice.nx;
+  const std::size_t blocks = std::size_t((body.n() + block - 1) / block);
+  block_first_.assign(blocks + 1, 0);
+  for (std::size_t r = 0, d = 0; r <= blocks; ++r) {
+    while (d < dof_.size() && (dof_[d] >> 1) < std::int64_t(r) * block) ++d;
+    block_first_[r] = std::int64_t(d);
+  }
+  // Each point's degrees of freedom in the whole body's numbering, the halo's included: the
+  // preconditioner couples a strip's points to its halo (docs/mpi.md).
+  const std::int64_t first = comm::offset(body.strip, std::int64_t(dof_.size()));
+  global_x_.assign(std::size_t(body.n()), -1.0);
+  global_y_.assign(std::size_t(body.n()), -1.0);
+  for (std::size_t d = 0; d < dof_.size(); ++d)
+    ((dof_[d] & 1) ? global_y_ : global_x_)[dof_[d] >> 1] = double(first + std::int64_t(d));
+  comm::exchange_halo(body, global_x_, global_y_);
+  dofs_ = comm::sum(body.strip, std::int64_t(dof_.size()));
+}
+
+double NewtonKrylov::dot(const std::vector<double>& a, const std::vector<double>& b) const {
+  std::vector<double> part(block_first_.size() - 1);
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < part.size(); ++r) {
+    double s = 0;
+    for (std::int64_t d = block_first_[r]; d < block_first_[r + 1]; ++d) s += a[d] * b[d];
+    part[r] = s;
+  }
+  double total = 0;  // in block order, over the strips too: the same for any N and threads
+  comm::block_sums(body_, {&part}, &total);
+  return total;
 }
 
 NewtonKrylov::~NewtonKrylov() = default;
@@ -97,8 +122,9 @@ void NewtonKrylov::factorize() {
   // family (k_b = c coef_b / |xi| for the force density, so the moment is c sum coef |xi|).
   scale_.assign(n, 0.0);
   std::vector<std::int64_t> intact(n, 0);
+  // The interior's points: a strip's halo points get their factors from their own strip.
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t i = b.interior_begin(); i < b.interior_end(); ++i) {
     if (!b.present(i)) continue;
     double all = 0, near = 0;
     b.for_each_bond(
@@ -109,9 +135,11 @@ void NewtonKrylov::factorize() {
         });
     scale_[i] = near > 0 ? all / near : 0.0;
   }
+  std::vector<double> unused(n, 0.0);
+  comm::exchange_halo(b, scale_, unused);
   near_coef_.clear();
   factored_intact_ = 0;
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t i = b.interior_begin(); i < b.interior_end(); ++i) {
     factored_intact_ += intact[i];
     if (!b.present(i)) continue;
     b.for_each_bond(
@@ -119,20 +147,30 @@ void NewtonKrylov::factorize() {
           if (len <= reach) near_coef_.push_back(coef);
         });
   }
+  factored_intact_ = comm::sum(b.strip, factored_intact_);
   build();
 }
 
 void NewtonKrylov::build() {
   const Body& b = body_;
-  const std::int64_t n = b.n();
   const double reach = kShortBond * b.lattice.dx;
-  std::vector<int> index(2 * n, -1);
-  for (std::size_t d = 0; d < dof_.size(); ++d) index[dof_[d]] = int(d);
+  const auto index = [&](std::int64_t i, int p) { return int((p ? global_y_ : global_x_)[i]); };
+  // Split over strips, each rank lists its points' entries (row, column, value), in point
+  // order, and rank 0 gathers them in rank order: the serial run's list, so the same matrix.
+  const bool split = b.strip.split();
   std::vector<Eigen::Triplet<double>> t;
+  std::vector<double> flat;
+  const auto add = [&](int p, int q, double v) {
+    if (!split) {
+      t.emplace_back(p, q, v);
+      return;
+    }
+    flat.push_back(p), flat.push_back(q), flat.push_back(v);
+  };
   std::size_t q = 0;  // position in near_coef_
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t i = b.interior_begin(); i < b.interior_end(); ++i) {
     if (!b.present(i)) continue;
-    const int di[2] = {index[2 * i], index[2 * i + 1]};
+    const int di[2] = {index(i, 0), index(i, 1)};
     b.for_each_bond(
         i, [&](std::int64_t, std::int64_t j, double xix, double xiy, double len, double) {
           if (len > reach) return;
@@ -141,18 +179,26 @@ void NewtonKrylov::build() {
           // Row i weighted by V_i: the matrix is symmetric since V_i coef_ij = V_i V_j beta sf.
           const double kb = b.c * coef * b.volume[i] / len * std::sqrt(scale_[i] * scale_[j]);
           const double e[2] = {xix / len, xiy / len};
-          const int dj[2] = {index[2 * j], index[2 * j + 1]};
+          const int dj[2] = {index(j, 0), index(j, 1)};
           for (int p = 0; p < 2; ++p) {
             if (di[p] < 0) continue;
             for (int r = 0; r < 2; ++r) {
               const double v = kb * e[p] * e[r];
-              if (di[r] >= 0) t.emplace_back(di[p], di[r], v);
-              if (dj[r] >= 0) t.emplace_back(di[p], dj[r], -v);
+              if (di[r] >= 0) add(di[p], di[r], v);
+              if (dj[r] >= 0) add(di[p], dj[r], -v);
             }
           }
         });
   }
-  const int m = int(dof_.size());
+  if (split) {
+    flat = comm::gather(b.strip, flat);
+    if (b.strip.rank != 0) return;  // the factor lives on rank 0 (precondition)
+    t.reserve(flat.size() / 3);
+    for (std::size_t e = 0; e < flat.size(); e += 3)
+      t.emplace_back(int(flat[e]), int(flat[e + 1]), flat[e + 2]);
+    std::vector<double>().swap(flat);
+  }
+  const int m = int(dofs_);
   Eigen::SparseMatrix<double> P(m, m);
   P.setFromTriplets(t.begin(), t.end());
   double mean = 0;
@@ -208,6 +254,7 @@ void NewtonKrylov::apply(const std::vector<double>& v, std::vector<double>& out)
     const std::int64_t i = dof_[d] >> 1;
     ((dof_[d] & 1) ? work_.vy[i] : work_.vx[i]) = v[d];
   }
+  comm::exchange_halo(body_, work_.vx, work_.vy);
   const auto t0 = std::chrono::steady_clock::now();
   stiffness_product(body_, stiffness_, work_.vx, work_.vy, work_.fx, work_.fy);
   probe_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -221,7 +268,14 @@ void NewtonKrylov::apply(const std::vector<double>& v, std::vector<double>& out)
 void NewtonKrylov::precondition(const std::vector<double>& r, std::vector<double>& z) const {
   std::vector<double> w(r.size());
   for (std::size_t d = 0; d < r.size(); ++d) w[d] = weight_[d] * r[d];
-  factor_->solve(w, z);
+  if (!body_.strip.split()) return factor_->solve(w, z);
+  // Over strips: rank 0 solves with the whole residual (gathered in the whole body's order)
+  // and hands each rank its part of the solution.
+  const std::vector<double> all = comm::gather(body_.strip, w);
+  std::vector<double> sol;
+  if (body_.strip.rank == 0) factor_->solve(all, sol);
+  z.resize(r.size());
+  comm::scatter(body_.strip, sol, z);
 }
 
 NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double residual, double eta) {
@@ -307,7 +361,7 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
     out.would_break = forces.trial(f);
     probe_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++out.evaluations;
-    out.residual = relative_residual(f, mx, my, body_.region, block);
+    out.residual = relative_residual(body_, f, mx, my, block);
     if (out.residual <= (1.0 - kArmijo * alpha) * residual) {
       out.descent = true;
       break;

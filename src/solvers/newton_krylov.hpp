@@ -70,11 +70,17 @@ class NewtonKrylov {
   // A v = -J v, the negative tangent of stiffness_, on the free degrees of freedom.
   void apply(const std::vector<double>& v, std::vector<double>& out);
   void precondition(const std::vector<double>& r, std::vector<double>& z) const;
+  // Over the free degrees of freedom, summed per block of points in block order over the
+  // strips (core/comm.hpp): the same bits for any number of ranks and threads.
+  double dot(const std::vector<double>& a, const std::vector<double>& b) const;
 
   const Body& body_;
   const Load& load_;
   std::vector<std::int64_t> dof_;  // 2 i + component, for each free degree of freedom
   std::vector<double> weight_;     // the point volume of each free degree of freedom
+  std::vector<std::int64_t> block_first_;  // the first degree of freedom of each block, and the end
+  std::vector<double> global_x_, global_y_;  // per point: its dofs' whole-body numbers, or -1
+  std::int64_t dofs_ = 0;                    // free degrees of freedom of the whole body
   std::unique_ptr<Factor> factor_;
   std::int64_t factored_intact_ = -1;  // intact bonds at the last factorisation
   std::vector<double> scale_;          // per point: family moment over short-bond moment

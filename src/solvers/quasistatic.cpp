@@ -175,7 +175,7 @@ double QuasiStaticSolver::newton(Fields& f, ForceModel& forces, std::int64_t& wo
     force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
-    residual_ = relative_residual(f, load_.free_x(), load_.free_y(), body_.region, block);
+    residual_ = relative_residual(body_, f, load_.free_x(), load_.free_y(), block);
     eta_ = 0.1;
     first_ = false;
   } else {

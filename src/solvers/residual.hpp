@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/body.hpp"
+#include "core/comm.hpp"
 #include "solvers/fields.hpp"
 
 namespace pdp {
@@ -28,10 +30,10 @@ inline void add_residual_terms(const Fields& f, const std::vector<double>& mx,
 namespace pdp {
 
 // sqrt(sum |F_free|^2 / sum |F_loaded|^2) over the present points (the relative residual the
-// ADR and quasi-static tolerances bound), summed per fixed block in block order.
-inline double relative_residual(const Fields& f, const std::vector<double>& mx,
-                                const std::vector<double>& my,
-                                const std::vector<std::int8_t>& region, std::int64_t block) {
+// ADR and quasi-static tolerances bound), summed per fixed block in block order, over the
+// strips too (core/comm.hpp).
+inline double relative_residual(const Body& body, const Fields& f, const std::vector<double>& mx,
+                                const std::vector<double>& my, std::int64_t block) {
   const std::int64_t n = std::int64_t(f.ux.size());
   const std::int64_t blocks = (n + block - 1) / block;
   std::vector<double> res(blocks, 0.0), ref(blocks, 0.0);
@@ -39,11 +41,12 @@ inline double relative_residual(const Fields& f, const std::vector<double>& mx,
   for (std::int64_t r = 0; r < blocks; ++r) {
     double c = 0, d = 0;
     for (std::int64_t i = r * block; i < std::min(n, (r + 1) * block); ++i)
-      if (region[i] != 0) add_residual_terms(f, mx, my, i, c, d);
+      if (body.region[i] != 0) add_residual_terms(f, mx, my, i, c, d);
     res[r] = c, ref[r] = d;
   }
-  double sr = 0, sf = 0;
-  for (std::int64_t r = 0; r < blocks; ++r) sr += res[r], sf += ref[r];
+  double sums[2];
+  comm::block_sums(body, {&res, &ref}, sums);
+  const double sr = sums[0], sf = sums[1];
   return sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
 }
 

@@ -57,12 +57,6 @@ Simulation::Simulation(Case kase, Body body)
     apply_load(0);
     explicit_->start(fields_, *forces_);
   } else if (case_.solver.kind == SolverKind::Quasistatic) {
-    // Newton's Krylov vectors, dot products and preconditioner span the whole body: not split
-    // over strips yet (docs/mpi.md).
-    if (body_.strip.split() && case_.solver.inner == InnerSolver::Newton)
-      throw CaseError("solver.inner",
-                      "solver.inner = \"newton\" runs on one MPI rank only; under mpirun -np > 1 "
-                      "use solver.inner = \"adr\" (or run without mpirun)");
     qs_.emplace(case_, body_, *load_);
   } else {
     adr_.emplace(body_, *load_, case_.solver.dt);
