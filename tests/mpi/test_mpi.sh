@@ -2,9 +2,9 @@
 # `mpirun -np N pdpipe run` end to end (docs/mpi.md): on a small flawed rock case that breaks
 # bonds, N = 1, 2, 3 ranks (3 with 2 OpenMP threads each) give frames (displacement, damage,
 # energy) and response.csv bitwise equal to the serial run, for ADR, the explicit solver and
-# the quasi-static solver with ADR inside; a run stopped under MPI resumes on the same N, and
-# is refused on another; a failure on one rank stops them all; the mesh grid kind and Newton
-# are refused. Registered only when pdpipe is built with MPI (PDP_MPI).
+# the quasi-static solver with ADR and with Newton inside; a run stopped under MPI (ADR, and
+# Newton inside its increments) resumes on the same N, and is refused on another; a failure on
+# one rank stops them all; the mesh grid kind is refused. Registered only when pdpipe is built with MPI (PDP_MPI).
 # Usage: test_mpi.sh MPIEXEC PDPIPE SOURCE_DIR PART, PART "bitwise" (1, 2) or "resume" (3-5):
 # two ctest tests, so that they run side by side.
 set -euo pipefail
@@ -57,9 +57,29 @@ qs=(--set 'solver.kind="quasistatic"' --set 'solver.inner="adr"' --set loading.e
 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/qs1" "${qs[@]}"
 mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/qs2" "${qs[@]}"
 same "$work/qs1" "$work/qs2"
+# Newton inside (the default): past its first broken bonds (284 by the last increment).
+nk=(--set 'solver.kind="quasistatic"' --set loading.end=-6e-5 --set solver.max_increment=1e-5
+    --set output.every=1)
+"$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk1" "${nk[@]}"
+broken=$(tail -n 1 "$work/nk1/response.csv" | cut -d, -f5)
+[ "$broken" -gt 100 ] || fail "the Newton case should break bonds, broke $broken"
+mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk2" "${nk[@]}"
+same "$work/nk1" "$work/nk2"
+mpi 3 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk3" "${nk[@]}" --threads 2
+same "$work/nk1" "$work/nk3"
 echo "1 passed, 0 failed"
 exit 0
 fi
+
+# The ranks themselves, found by name and output folder: $launcher is the subshell running
+# mpirun, not the ranks. mpirun kills its ranks soon after passing a SIGTERM on (on a quiet
+# machine before they checkpoint), and a background job ignores SIGINT (Ctrl-C on mpirun works).
+# (Their process name is "exe": pdpipe re-executes itself once at start, src/app/main.cpp.)
+stop_ranks() {
+  for pid in $(pgrep -f -- "-o $1"); do
+    [ "$(tr '\0' '\n' < "/proc/$pid/cmdline" 2>/dev/null | head -n 1)" = "$pdpipe" ] && kill -TERM "$pid"
+  done
+}
 
 # 3. Stopped under MPI (SIGTERM to each rank), resumed on the same N: as the serial run.
 sed -i -e 's/^steps = .*/steps = 3000/' -e 's/^every = .*/every = 300/' "$work/case.toml"
@@ -70,13 +90,7 @@ for _ in $(seq 1 600); do
   [ -s "$work/stopped/frames/frame_000300.pvtu" ] && break
   sleep 0.05
 done
-# The ranks themselves, found by name and output folder: $launcher is the subshell running
-# mpirun, not the ranks. mpirun kills its ranks soon after passing a SIGTERM on (on a quiet
-# machine before they checkpoint), and a background job ignores SIGINT (Ctrl-C on mpirun works).
-# (Their process name is "exe": pdpipe re-executes itself once at start, src/app/main.cpp.)
-for pid in $(pgrep -f -- "-o $work/stopped"); do
-  [ "$(tr '\0' '\n' < "/proc/$pid/cmdline" 2>/dev/null | head -n 1)" = "$pdpipe" ] && kill -TERM "$pid"
-done
+stop_ranks "$work/stopped"
 wait "$launcher" || true
 [ -s "$work/stopped/checkpoint_r0.bin" ] && [ -s "$work/stopped/checkpoint_r1.bin" ] ||
   fail "no per-rank checkpoints after SIGTERM: $(ls "$work/stopped"), last row $(tail -n 1 "$work/stopped/response.csv")"
@@ -98,6 +112,23 @@ mpi 2 "$pdpipe" run --resume "$work/stopped" --no-render --quiet
 same "$work/long" "$work/stopped"
 [ ! -e "$work/stopped/checkpoint_r0.bin" ] || fail "a finished run kept its checkpoints"
 
+# The quasi-static solver with Newton, stopped after its second increment (its frames are
+# cheap: the signal lands inside a later increment, whose Newton state the checkpoint holds).
+nk=(--set 'solver.kind="quasistatic"' --set loading.end=-7e-5 --set solver.max_increment=1e-5
+    --set output.every=1)
+"$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk-long" "${nk[@]}"
+mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk-stopped" "${nk[@]}" &
+launcher=$!
+for _ in $(seq 1 600); do
+  [ -s "$work/nk-stopped/frames/frame_000002.pvtu" ] && break
+  sleep 0.05
+done
+stop_ranks "$work/nk-stopped"
+wait "$launcher" || true
+[ -s "$work/nk-stopped/checkpoint_r1.bin" ] || fail "no Newton checkpoints after SIGTERM"
+mpi 2 "$pdpipe" run --resume "$work/nk-stopped" --no-render --quiet
+same "$work/nk-long" "$work/nk-stopped"
+
 # 4. A failure on one rank (rank 1's checkpoint cut short) stops every rank, with its message.
 head -c 1000 "$work/broken/checkpoint_r1.bin" > "$work/cut.bin" && mv "$work/cut.bin" "$work/broken/checkpoint_r1.bin"
 rc=0
@@ -108,14 +139,9 @@ timeout 120 "$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$pdpipe" run -
 grep -q "pdpipe: rank 1: .*checkpoint_r1.bin: checkpoint is truncated" "$work/err.txt" ||
   fail "rank 1's message is missing: $(cat "$work/err.txt")"
 
-# 5. Refusals: the mesh grid kind, and Newton, under more than one rank.
+# 5. Refusal: the mesh grid kind under more than one rank.
 if mpi 2 "$pdpipe" "${run[@]}" "$src/cases/verification/disc-mesh.toml" -o "$work/mesh" 2> "$work/err.txt"; then
   fail "the mesh grid kind ran on 2 ranks"
 fi
 grep -q 'grid.kind = "mesh" runs on one MPI rank only' "$work/err.txt" || fail "unclear refusal: $(cat "$work/err.txt")"
-if mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/newton" --set 'solver.kind="quasistatic"' \
-    --set loading.end=-2e-5 2> "$work/err.txt"; then
-  fail "Newton ran on 2 ranks"
-fi
-grep -q 'solver.inner = "newton" runs on one MPI rank only' "$work/err.txt" || fail "unclear refusal: $(cat "$work/err.txt")"
 echo "1 passed, 0 failed"
