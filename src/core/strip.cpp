@@ -32,8 +32,11 @@ void require_uniform_grid(bool mesh) {
 }
 
 Body cut_strip(const Body& whole, int rank, int ranks) {
+  return cut_strip(whole, whole.lattice, 0, rank, ranks);
+}
+
+Body cut_strip(const Body& whole, const Lattice& W, int base, int rank, int ranks) {
   require_uniform_grid(whole.is_mesh());
-  const Lattice& W = whole.lattice;
   const int pad = W.pad;
   const std::vector<int> bounds = strip_bounds(W.ny, pad, ranks);
   const int fewest = (W.ny - 2 * pad) / ranks;
@@ -43,7 +46,10 @@ Body cut_strip(const Body& whole, int rank, int ranks) {
         "of {} rows (one horizon); use at most {} ranks for this grid",
         ranks, W.ny - 2 * pad, fewest, pad, std::max(1, (W.ny - 2 * pad) / pad)));
   const int r0 = bounds[rank] - pad, r1 = bounds[rank + 1] + pad;  // held rows, halo included
-  const std::int64_t nx = W.nx, c0 = r0 * nx, c1 = r1 * nx;
+  // The same rows of the body at hand (`whole` holds the lattice's rows from `base` on).
+  const std::int64_t nx = W.nx, c0 = std::int64_t(r0 - base) * nx, c1 = std::int64_t(r1 - base) * nx;
+  if (r0 < base || r1 - base > whole.lattice.ny)
+    throw std::logic_error("cut_strip: the body does not hold the strip's rows");
 
   Body s;
   s.lattice = W;
@@ -74,7 +80,8 @@ Body cut_strip(const Body& whole, int rank, int ranks) {
   g.words_per_row = wg.words_per_row;
   g.entry_coef = wg.entry_coef;
   g.broken.resize(std::size_t(K * g.rows * g.words_per_row));
-  for (int k = 0; k < K; ++k) std::copy(wg.words(k, r0), wg.words(k, r1), g.words(k, 0));
+  for (int k = 0; k < K; ++k)
+    std::copy(wg.words(k, r0 - base), wg.words(k, r1 - base), g.words(k, 0));
   // Edge cells are numbered row-major, so those of the held rows are one range [e0, e1).
   g.edge_index = cells(wg.edge_index, c0, c1);
   std::int32_t e0 = -1, e1 = -1;
@@ -97,7 +104,7 @@ Body cut_strip(const Body& whole, int rank, int ranks) {
   for (std::int64_t r = 0; r < g.rows; ++r) {
     g.run_offsets[r] = std::int64_t(g.runs.size());
     if (r < pad || r >= g.rows - pad) continue;
-    const std::int64_t wr = r0 + r;
+    const std::int64_t wr = r0 - base + r;
     for (std::int64_t u = wg.run_offsets[wr]; u < wg.run_offsets[wr + 1]; ++u) {
       GridBonds::Run run = wg.runs[u];
       if (run.first >= 0) run.first -= e0;

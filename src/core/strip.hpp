@@ -13,6 +13,7 @@
 namespace pdp {
 
 struct Body;
+struct Lattice;
 
 struct Strip {
   int rank = 0, ranks = 1;
@@ -34,5 +35,8 @@ void require_uniform_grid(bool mesh);
 // for a mesh body and when a strip would own fewer rows than its halo (each halo then comes
 // from the neighbouring strip alone). `prebroken` stays the whole body's count.
 Body cut_strip(const Body& whole, int rank, int ranks);
+// The same strip cut from a body that holds only rows [base, base + its ny) of the whole
+// lattice W (model/build_body.hpp's build_strip builds such a window around a strip).
+Body cut_strip(const Body& window, const Lattice& W, int base, int rank, int ranks);
 
 }  // namespace pdp

@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <utility>
 
 #include "core/micromodulus.hpp"
+#include "core/strip.hpp"
 #include "core/surface_correction.hpp"
 
 namespace pdp {
@@ -41,28 +43,41 @@ void set_constants(Body& body, const Case& kase) {
   body.lattice.dx = kase.grid.dx;
 }
 
+// Rows of the whole lattice to build: [first, end), of which the flaw cuts in [own0, own1)
+// are counted (prebroken). The whole lattice by default; a strip's window (build_strip).
+struct RowWindow {
+  int first = 0, end = -1;
+  int own0 = 0, own1 = -1;
+};
+
 void build_uniform(Body& body, const Case& kase, const geometry::Specimen& specimen,
-                   const geometry::Flaws& flaws) {
+                   const geometry::Flaws& flaws, RowWindow win = {}) {
   const double dx = kase.grid.dx;
   body.stencil = Stencil::build(dx, kase.grid.m);
 
+  const Lattice whole = uniform_lattice(kase, specimen, body.stencil.reach);
+  if (win.end < 0) win = {0, whole.ny, 0, whole.ny};
   Lattice& L = body.lattice;
-  L = uniform_lattice(kase, specimen, body.stencil.reach);
+  L = whole;
+  L.ny = win.end - win.first;
+  L.y0 = whole.y(win.first);
+  const auto wy = [&](int r) { return whole.y(win.first + r); };  // as the whole body's rows
   const int layers = boundary_layers(kase);
-  const int cols = L.nx - 2 * L.pad, rows = L.ny - 2 * L.pad - 2 * layers;
+  const int cols = L.nx - 2 * L.pad, rows = whole.ny - 2 * L.pad - 2 * layers;
 
   const std::int64_t n = L.cells();
   body.x.resize(n);
   body.y.resize(n);
   body.region.assign(n, kAbsent);
   std::vector<std::uint8_t> in_outline(n, 0);
-  const int row0 = L.pad + layers, row1 = row0 + rows;  // specimen rows [row0, row1)
+  // Specimen rows [row0, row1), in this body's rows.
+  const int row0 = L.pad + layers - win.first, row1 = row0 + rows;
 #pragma omp parallel for schedule(dynamic, 16)
   for (int r = 0; r < L.ny; ++r)
     for (int q = 0; q < L.nx; ++q) {
       const std::int64_t i = std::int64_t(r) * L.nx + q;
       body.x[i] = L.x(q);
-      body.y[i] = L.y(r);
+      body.y[i] = wy(r);
       if (q < L.pad || q >= L.pad + cols) continue;
       if (r >= row0 && r < row1) {
         if (!specimen.contains(body.x[i], body.y[i])) continue;
@@ -83,7 +98,8 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (body.present(i)) body.volume[i] = volume;
-    if (body.region[i] != kSpecimen) continue;
+    // (A window's first and last rows lack a neighbour row; their cells are outside its strip.)
+    if (body.region[i] != kSpecimen || i < L.nx || i >= n - L.nx) continue;
     body.edge_nx[i] = double(!in_outline[i + 1]) - double(!in_outline[i - 1]);
     body.edge_ny[i] = double(!in_outline[i + L.nx]) - double(!in_outline[i - L.nx]);
   }
@@ -131,7 +147,8 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
       }
     }
     const std::vector<std::uint64_t> any = gb.any_broken(r);  // cells with an absent neighbour
-    const bool rows_near = !flaws.empty() && L.y(r) + near >= fb[2] && L.y(r) - near <= fb[3];
+    const bool rows_near = !flaws.empty() && wy(r) + near >= fb[2] && wy(r) - near <= fb[3];
+    const bool counted = win.first + r >= win.own0 && win.first + r < win.own1;
     for (int q = 0; q < L.nx; ++q) {
       const std::int64_t i = std::int64_t(r) * L.nx + q;
       if (!body.present(i)) continue;
@@ -146,7 +163,7 @@ void build_uniform(Body& body, const Case& kase, const geometry::Specimen& speci
         if (gb.is_broken(k, r, q)) continue;  // absent neighbour
         const std::int64_t j = i + body.offset[k];
         if (flaws.cuts(body.x[i], body.y[i], body.x[j], body.y[j])) {
-          ++prebroken;
+          prebroken += counted;
           gb.set_broken(k, r, q);
         }
       }
@@ -279,7 +296,45 @@ void perturb_bond_weights(Body& body, const Perturbation& p) {
     }
 }
 
+// Whether a present cell has its whole family (no bond broken): the surface correction takes
+// the interior's factors from the first such cell, and every such cell has the same ones.
+bool has_whole_family(const Body& body) {
+  const Lattice& L = body.lattice;
+  for (int r = 0; r < L.ny; ++r) {
+    const std::vector<std::uint64_t> any = body.grid.any_broken(r);
+    for (int q = 0; q < L.nx; ++q)
+      if (body.present(std::int64_t(r) * L.nx + q) && !((any[q >> 6] >> (q & 63)) & 1))
+        return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::optional<Body> build_strip(const Case& kase, const geometry::Specimen& specimen,
+                                const geometry::Flaws& flaws, int rank, int ranks) {
+  require_uniform_grid(kase.grid.kind == GridKind::Mesh);
+  // The perturbation draws one random stream over the whole body's bond slots.
+  if (kase.perturbation.seed != 0) return std::nullopt;
+  const Lattice W = uniform_lattice(kase, specimen, Stencil::build(kase.grid.dx, kase.grid.m).reach);
+  const std::vector<int> b = strip_bounds(W.ny, W.pad, ranks);
+  // The window: the strip (its rows and a halo of pad) and 2 pad more on each side. A cell's
+  // broken bits depend on the cells within pad of it, so are right from pad inside the
+  // window's edge on; its surface factors depend on its bits, so are right there too; its
+  // corrected coefficients and whether it is an edge cell depend on the factors of the cells
+  // within pad of it, so are right from 2 pad inside the window's edge on: on the whole strip.
+  const int first = std::max(0, b[rank] - 3 * W.pad), end = std::min(W.ny, b[rank + 1] + 3 * W.pad);
+  Body body;
+  set_constants(body, kase);
+  body.outline_box = specimen.bbox();
+  build_uniform(body, kase, specimen, flaws, {first, end, b[rank], b[rank + 1]});
+  if (kase.solver.surface_correction) {
+    // A window without a whole family would take other interior factors than the whole body.
+    if (!has_whole_family(body)) return std::nullopt;
+    apply_surface_correction(body, surface_factors(body, kase.material.E, kase.material.nu));
+  }
+  return cut_strip(body, W, first, rank, ranks);
+}
 
 Body build_body(const Case& kase, const geometry::Specimen& specimen,
                 const geometry::Flaws& flaws) {

@@ -1,13 +1,18 @@
 // The strip decomposition (core/strip.hpp) without MPI: a strip's halo is one horizon deep
 // (the stencil's reach, in rows), its cells are the whole body's, and with its halo filled
 // from the whole body's displacements the force loop gives bitwise the whole body's forces,
-// breakage and damage on the strip's own rows. The exchange itself runs under mpirun
-// (tests/mpi/test_mpi.sh).
+// breakage and damage on the strip's own rows; a strip built from its window of rows alone
+// (build_strip) is bitwise the strip cut from the whole body. The exchange itself runs under
+// mpirun (tests/mpi/test_mpi.sh).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "materials/rock.hpp"
 #include "model/build_body.hpp"
@@ -123,6 +128,61 @@ TEST(Strip, OwnedRowsComputeBitwiseAsTheWholeBody) {
     }
     EXPECT_EQ(broken_sum, broken) << ranks << " ranks";
   }
+}
+
+// Every array of strip a against strip b, bit for bit.
+void expect_same_strip(const Body& a, const Body& b, const std::string& what) {
+  ASSERT_EQ(a.n(), b.n()) << what;
+  EXPECT_EQ(a.lattice.ny, b.lattice.ny) << what;
+  EXPECT_EQ(a.lattice.y0, b.lattice.y0) << what;
+  EXPECT_EQ(a.strip.row0, b.strip.row0) << what;
+  EXPECT_EQ(a.x, b.x) << what;
+  EXPECT_EQ(a.y, b.y) << what;
+  EXPECT_EQ(a.volume, b.volume) << what;
+  EXPECT_EQ(a.region, b.region) << what;
+  EXPECT_EQ(a.family_volume, b.family_volume) << what;
+  EXPECT_EQ(a.edge_nx, b.edge_nx) << what;
+  EXPECT_EQ(a.edge_ny, b.edge_ny) << what;
+  EXPECT_EQ(a.grid.broken, b.grid.broken) << what;  // absent neighbours and flaw cuts
+  EXPECT_EQ(a.grid.entry_coef, b.grid.entry_coef) << what;
+  EXPECT_EQ(a.grid.edge_index, b.grid.edge_index) << what;
+  EXPECT_EQ(a.grid.edge_coef, b.grid.edge_coef) << what;  // surface-corrected coefficients
+  EXPECT_EQ(a.grid.run_offsets, b.grid.run_offsets) << what;
+  ASSERT_EQ(a.grid.runs.size(), b.grid.runs.size()) << what;
+  for (std::size_t u = 0; u < a.grid.runs.size(); ++u) {
+    EXPECT_EQ(a.grid.runs[u].begin, b.grid.runs[u].begin) << what;
+    EXPECT_EQ(a.grid.runs[u].end, b.grid.runs[u].end) << what;
+    EXPECT_EQ(a.grid.runs[u].first, b.grid.runs[u].first) << what;
+  }
+}
+
+TEST(Strip, StripBuiltFromItsWindowIsTheWholeBodysStrip) {
+  for (const int m : {2, 3, 4}) {
+    for (const bool traction : {false, true}) {  // with and without boundary layers
+      Case c = flawed_case(m);
+      if (traction) c.loading.kind = LoadingKind::Traction;
+      const auto g = case_geometry(c);
+      const Body whole = build_body(c, g.specimen, g.flaws);
+      ASSERT_GT(whole.prebroken, 0);
+      for (const int ranks : {1, 2, 3, 5}) {
+        std::int64_t prebroken = 0;
+        for (int r = 0; r < ranks; ++r) {
+          const std::optional<Body> s = build_strip(c, g.specimen, g.flaws, r, ranks);
+          ASSERT_TRUE(s.has_value());
+          expect_same_strip(*s, cut_strip(whole, r, ranks),
+                            fmt::format("m {} traction {} rank {} of {}", m, traction, r, ranks));
+          prebroken += s->prebroken;
+        }
+        EXPECT_EQ(prebroken, whole.prebroken) << "m " << m << ", " << ranks << " ranks";
+      }
+    }
+  }
+  // A perturbation draws over the whole body: no window.
+  Case c = flawed_case(3);
+  c.perturbation.seed = 7;
+  c.perturbation.relative = 0.01;
+  const auto g = case_geometry(c);
+  EXPECT_FALSE(build_strip(c, g.specimen, g.flaws, 0, 2).has_value());
 }
 
 TEST(Strip, RefusesStripsThinnerThanTheHalo) {
