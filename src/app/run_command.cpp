@@ -127,14 +127,17 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   if (ranks > 1) require_uniform_grid(kase.grid.kind == GridKind::Mesh);
 
   MemoryEstimate memory;
-  auto [geo, body] = build_case_body(kase, [&](const CaseGeometry& g) {
+  const auto check = [&](const CaseGeometry& g) {
     memory = estimate_memory(kase, g);
     if (const auto available = available_memory()) check_memory(memory, *available);
-  });
+  };
+  // Under mpirun each rank builds its strip alone (core/strip.hpp, docs/mpi.md).
+  auto [geo, body] =
+      ranks > 1 ? build_case_strip(kase, check, rank, ranks) : build_case_body(kase, check);
   if (kase.solver.kind == SolverKind::Explicit && kase.solver.dt == 0.0)
     kase.solver.dt = 0.8 * ExplicitIntegrator::stable_dt(body, kase.material.density);
-  const std::int64_t points = body.points(), bonds = body.bonds(), prebroken = body.prebroken;
-  if (ranks > 1) body = cut_strip(body, rank, ranks);  // every rank built the whole body
+  const std::int64_t points = comm::sum(body.strip, body.points());
+  const std::int64_t bonds = comm::sum(body.strip, body.bonds()), prebroken = body.prebroken;
 
   std::unique_ptr<Simulation> sim;
   try {
