@@ -17,6 +17,8 @@
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/version.hpp"
+#include <sys/resource.h>
+
 #include "core/comm.hpp"
 #include "core/errors.hpp"
 #include "core/kind_names.hpp"
@@ -136,6 +138,10 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
       ranks > 1 ? build_case_strip(kase, check, rank, ranks) : build_case_body(kase, check);
   if (kase.solver.kind == SolverKind::Explicit && kase.solver.dt == 0.0)
     kase.solver.dt = 0.8 * ExplicitIntegrator::stable_dt(body, kase.material.density);
+  // The peak so far: the body's build (a strip's window under MPI), before the run's state.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const std::int64_t setup_rss = std::int64_t(usage.ru_maxrss) * 1024;
   const std::int64_t points = comm::sum(body.strip, body.points());
   const std::int64_t bonds = comm::sum(body.strip, body.bonds()), prebroken = body.prebroken;
 
@@ -329,6 +335,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
                    {"update", tm.update_s}, {"communication", comm::seconds()},
                    {"output", output_s},    {"other", std::max(0.0, loop_s - solve_s - output_s)}};
   j["memory_estimate_bytes"] = memory.bytes;
+  j["setup_max_rss_bytes"] = setup_rss;
   j["bytes_per_point"] = memory.bytes_per_point;
   j["bytes_per_bond"] = memory.bytes_per_bond;
   j["micromodulus_N_per_m6"] = sim->body().c;

@@ -22,6 +22,15 @@ std::vector<T> cells(const std::vector<T>& v, std::int64_t begin, std::int64_t e
   if (v.empty()) return {};
   return std::vector<T>(v.begin() + begin, v.begin() + end);
 }
+// Frees a window's array once its strip has its copy (spent: the window may be consumed), so
+// that the peak memory of the cut is the window and one array, not the window and the strip.
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
+// `spent`: null, or `whole` itself, whose arrays may be freed.
+Body cut(const Body& whole, const Lattice& W, int base, int rank, int ranks, Body* spent);
 }  // namespace
 
 void require_uniform_grid(bool mesh) {
@@ -32,10 +41,15 @@ void require_uniform_grid(bool mesh) {
 }
 
 Body cut_strip(const Body& whole, int rank, int ranks) {
-  return cut_strip(whole, whole.lattice, 0, rank, ranks);
+  return cut(whole, whole.lattice, 0, rank, ranks, nullptr);
 }
 
-Body cut_strip(const Body& whole, const Lattice& W, int base, int rank, int ranks) {
+Body cut_strip(Body&& window, const Lattice& W, int base, int rank, int ranks) {
+  return cut(window, W, base, rank, ranks, &window);
+}
+
+namespace {
+Body cut(const Body& whole, const Lattice& W, int base, int rank, int ranks, Body* spent) {
   require_uniform_grid(whole.is_mesh());
   const int pad = W.pad;
   const std::vector<int> bounds = strip_bounds(W.ny, pad, ranks);
@@ -61,12 +75,19 @@ Body cut_strip(const Body& whole, const Lattice& W, int base, int rank, int rank
   s.thickness = whole.thickness;
   s.horizon = whole.horizon;
   s.x = cells(whole.x, c0, c1);
+  if (spent) release(spent->x);
   s.y = cells(whole.y, c0, c1);
+  if (spent) release(spent->y);
   s.volume = cells(whole.volume, c0, c1);
+  if (spent) release(spent->volume);
   s.region = cells(whole.region, c0, c1);
+  if (spent) release(spent->region);
   s.family_volume = cells(whole.family_volume, c0, c1);
+  if (spent) release(spent->family_volume);
   s.edge_nx = cells(whole.edge_nx, c0, c1);
+  if (spent) release(spent->edge_nx);
   s.edge_ny = cells(whole.edge_ny, c0, c1);
+  if (spent) release(spent->edge_ny);
   s.prebroken = whole.prebroken;
   s.outline_box = whole.outline_box;
   s.strip = Strip{rank, ranks, r0, W.ny, pad};
@@ -82,8 +103,10 @@ Body cut_strip(const Body& whole, const Lattice& W, int base, int rank, int rank
   g.broken.resize(std::size_t(K * g.rows * g.words_per_row));
   for (int k = 0; k < K; ++k)
     std::copy(wg.words(k, r0 - base), wg.words(k, r1 - base), g.words(k, 0));
+  if (spent) release(spent->grid.broken);
   // Edge cells are numbered row-major, so those of the held rows are one range [e0, e1).
   g.edge_index = cells(wg.edge_index, c0, c1);
+  if (spent) release(spent->grid.edge_index);
   std::int32_t e0 = -1, e1 = -1;
   for (const std::int32_t e : g.edge_index)
     if (e >= 0) {
@@ -98,6 +121,7 @@ Body cut_strip(const Body& whole, const Lattice& W, int base, int rank, int rank
     for (std::int64_t e = 0; e < g.edge_cells; ++e)
       g.edge_coef[std::size_t(k * g.edge_cells + e)] =
           wg.edge_coef[std::size_t(k * wg.edge_cells + e0 + e)];
+  if (spent) release(spent->grid.edge_coef);
   // Runs of the owned rows only: the force loop walks no other (the padding has none either).
   g.run_offsets.assign(std::size_t(g.rows + 1), 0);
   g.runs.clear();
@@ -114,5 +138,6 @@ Body cut_strip(const Body& whole, const Lattice& W, int base, int rank, int rank
   g.run_offsets[g.rows] = std::int64_t(g.runs.size());
   return s;
 }
+}  // namespace
 
 }  // namespace pdp

@@ -36,7 +36,8 @@ void require_uniform_grid(bool mesh);
 // from the neighbouring strip alone). `prebroken` stays the whole body's count.
 Body cut_strip(const Body& whole, int rank, int ranks);
 // The same strip cut from a body that holds only rows [base, base + its ny) of the whole
-// lattice W (model/build_body.hpp's build_strip builds such a window around a strip).
-Body cut_strip(const Body& window, const Lattice& W, int base, int rank, int ranks);
+// lattice W (model/build_body.hpp's build_strip builds such a window around a strip), which
+// is consumed: each of its arrays is freed once copied.
+Body cut_strip(Body&& window, const Lattice& W, int base, int rank, int ranks);
 
 }  // namespace pdp

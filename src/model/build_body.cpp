@@ -333,7 +333,7 @@ std::optional<Body> build_strip(const Case& kase, const geometry::Specimen& spec
     if (!has_whole_family(body)) return std::nullopt;
     apply_surface_correction(body, surface_factors(body, kase.material.E, kase.material.nu));
   }
-  return cut_strip(body, W, first, rank, ranks);
+  return cut_strip(std::move(body), W, first, rank, ranks);
 }
 
 Body build_body(const Case& kase, const geometry::Specimen& specimen,

@@ -171,6 +171,7 @@ sed -e 's/^dx = .*/dx = 1e-6/' -e "s|^geo = \"|geo = \"$src/cases/verification/|
 if run "$work/huge-mesh.toml" -o "$work/huge-mesh" 2> "$work/err.txt"; then fail "a mesh beyond memory ran"; fi
 grep -q "grid.dx: this grid needs about .* GB" "$work/err.txt" || fail "unclear mesh memory refusal: $(cat "$work/err.txt")"
 grep -q '"memory_estimate_bytes"' "$work/full/summary.json" || fail "summary.json lacks memory_estimate_bytes"
+grep -q '"setup_max_rss_bytes"' "$work/full/summary.json" || fail "summary.json lacks setup_max_rss_bytes"
 
 # 7. meshio reads every frame of a run (numbers only in their field data).
 check_readable "$work/full" || fail "meshio cannot read the frames"
