@@ -2,9 +2,10 @@
 // (docs/mpi.md). A rank's Body is its strip: the rows it owns plus, above and below, a halo as
 // deep as the lattice's padding (the stencil's reach, one horizon: pad = reach cells), so
 // that the force loop, which walks the rows inside the padding, computes exactly the owned
-// rows and reads the halo for their neighbours. Every owned value (positions, volumes,
-// surface-corrected coefficients, flaw cuts) is cut from the whole body, so a strip holds
-// bitwise the numbers the serial body holds there.
+// rows and reads the halo for their neighbours. Every value (positions, volumes,
+// surface-corrected coefficients, flaw cuts) is cut from the whole body or from a window of it
+// built around the strip (model/build_body.hpp's build_strip), so a strip holds bitwise the
+// numbers the serial body holds there.
 #pragma once
 
 #include <cstdint>
