@@ -8,8 +8,9 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <omp.h>
+#include <sys/resource.h>
+#include <nlohmann/json.hpp>
 
 #include "app/case_body.hpp"
 #include "app/commands.hpp"
@@ -17,7 +18,6 @@
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/version.hpp"
-#include <sys/resource.h>
 
 #include "core/comm.hpp"
 #include "core/errors.hpp"

@@ -61,7 +61,8 @@ Body cut(const Body& whole, const Lattice& W, int base, int rank, int ranks, Bod
         ranks, W.ny - 2 * pad, fewest, pad, std::max(1, (W.ny - 2 * pad) / pad)));
   const int r0 = bounds[rank] - pad, r1 = bounds[rank + 1] + pad;  // held rows, halo included
   // The same rows of the body at hand (`whole` holds the lattice's rows from `base` on).
-  const std::int64_t nx = W.nx, c0 = std::int64_t(r0 - base) * nx, c1 = std::int64_t(r1 - base) * nx;
+  const std::int64_t nx = W.nx, c0 = std::int64_t(r0 - base) * nx,
+                     c1 = std::int64_t(r1 - base) * nx;
   if (r0 < base || r1 - base > whole.lattice.ny)
     throw std::logic_error("cut_strip: the body does not hold the strip's rows");
 

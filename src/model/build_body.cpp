@@ -303,8 +303,7 @@ bool has_whole_family(const Body& body) {
   for (int r = 0; r < L.ny; ++r) {
     const std::vector<std::uint64_t> any = body.grid.any_broken(r);
     for (int q = 0; q < L.nx; ++q)
-      if (body.present(std::int64_t(r) * L.nx + q) && !((any[q >> 6] >> (q & 63)) & 1))
-        return true;
+      if (body.present(std::int64_t(r) * L.nx + q) && !((any[q >> 6] >> (q & 63)) & 1)) return true;
   }
   return false;
 }
@@ -316,7 +315,8 @@ std::optional<Body> build_strip(const Case& kase, const geometry::Specimen& spec
   require_uniform_grid(kase.grid.kind == GridKind::Mesh);
   // The perturbation draws one random stream over the whole body's bond slots.
   if (kase.perturbation.seed != 0) return std::nullopt;
-  const Lattice W = uniform_lattice(kase, specimen, Stencil::build(kase.grid.dx, kase.grid.m).reach);
+  const Lattice W =
+      uniform_lattice(kase, specimen, Stencil::build(kase.grid.dx, kase.grid.m).reach);
   const std::vector<int> b = strip_bounds(W.ny, W.pad, ranks);
   // The window: the strip (its rows and a halo of pad) and 2 pad more on each side. A cell's
   // broken bits depend on the cells within pad of it, so are right from pad inside the
