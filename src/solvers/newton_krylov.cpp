@@ -7,10 +7,10 @@
 #include <ostream>
 #include <stdexcept>
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include "solvers/residual.hpp"
+#include "solvers/split_ldlt.hpp"
 
 namespace pdp {
 
@@ -25,59 +25,60 @@ constexpr double kArmijo = 1e-4;    // sufficient decrease of |R|
 constexpr double kShift = 1e-8;     // of the mean diagonal: rigid motions stay solvable
 constexpr std::int64_t kMeshBlock = 4096;
 
+constexpr std::int64_t kDotBlock = 2048;  // entries per partial sum of a dot product
+
+// h[i] = V[i] . w for i < k in one pass over w, per fixed block of entries and then in block
+// order: the same sums for any thread count.
+void dots(const std::vector<std::vector<double>>& V, int k, const std::vector<double>& w,
+          std::vector<double>& h) {
+  const std::int64_t m = std::int64_t(w.size());
+  const std::int64_t blocks = (m + kDotBlock - 1) / kDotBlock;
+  std::vector<double> part(std::size_t(blocks * k), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < blocks; ++r)
+    for (int i = 0; i < k; ++i) {
+      const double* v = V[i].data();
+      double s = 0;
+      for (std::int64_t d = r * kDotBlock; d < std::min(m, (r + 1) * kDotBlock); ++d)
+        s += v[d] * w[d];
+      part[std::size_t(r * k + i)] = s;
+    }
+  h.assign(std::size_t(k), 0.0);
+  for (std::int64_t r = 0; r < blocks; ++r)
+    for (int i = 0; i < k; ++i) h[i] += part[std::size_t(r * k + i)];
+}
+
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;  // serial: the same sum for any thread count
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  const std::int64_t m = std::int64_t(a.size());
+  const std::int64_t blocks = (m + kDotBlock - 1) / kDotBlock;
+  std::vector<double> part(std::size_t(blocks), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < blocks; ++r) {
+    double s = 0;
+    for (std::int64_t d = r * kDotBlock; d < std::min(m, (r + 1) * kDotBlock); ++d)
+      s += a[d] * b[d];
+    part[r] = s;
+  }
+  double s = 0;
+  for (std::int64_t r = 0; r < blocks; ++r) s += part[r];
   return s;
+}
+
+// w -= sum_i h[i] V[i], i < k.
+void subtract(const std::vector<std::vector<double>>& V, int k, const std::vector<double>& h,
+              std::vector<double>& w) {
+  const std::int64_t m = std::int64_t(w.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t d = 0; d < m; ++d) {
+    double s = w[d];
+    for (int i = 0; i < k; ++i) s -= h[i] * V[i][d];
+    w[d] = s;
+  }
 }
 }  // namespace
 
-// The factor P A P^T = L D L^T is computed in double (a near-rigid mode has a pivot of
-// kShift, below float's resolution) and then kept in float for the solves, which only
-// precondition and dominate a Newton step's time (serial, bound by the factor's memory
-// stream): L unit lower triangular in compressed columns, D inverted.
-struct NewtonKrylov::Factor {
-  std::vector<int> perm, col, row;  // P as y[perm[d]] = b[d]; L's column starts, row indices
-  std::vector<float> value, inv_diag;
-  std::vector<float> work;
-
-  void set(const Eigen::SparseMatrix<double>& P) {
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(
-        P);
-    const auto& L = ldlt.matrixL().nestedExpression();  // strictly lower, the unit diagonal implied
-    const int m = int(P.rows());
-    const auto& D = ldlt.vectorD();
-    perm.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m);
-    col.assign(L.outerIndexPtr(), L.outerIndexPtr() + m + 1);
-    row.assign(L.innerIndexPtr(), L.innerIndexPtr() + col[m]);
-    value.resize(std::size_t(col[m]));
-    for (int q = 0; q < col[m]; ++q) value[q] = float(L.valuePtr()[q]);
-    inv_diag.resize(std::size_t(m));
-    for (int d = 0; d < m; ++d) inv_diag[d] = float(1.0 / D[d]);
-    work.resize(std::size_t(m));
-  }
-  // z = A^-1 r (P^T L^-T D^-1 L^-1 P).
-  void solve(const std::vector<double>& r, std::vector<double>& z) {
-    const int m = int(perm.size());
-    float* y = work.data();
-    for (int d = 0; d < m; ++d) y[perm[d]] = float(r[d]);
-    for (int j = 0; j < m; ++j) {  // L y' = y, by columns
-      const float yj = y[j];
-      for (int q = col[j]; q < col[j + 1]; ++q) y[row[q]] -= value[q] * yj;
-    }
-    for (int j = 0; j < m; ++j) y[j] *= inv_diag[j];
-    for (int j = m - 1; j >= 0; --j) {  // L^T y' = y: row j of L^T is column j of L
-      float s = y[j];
-      for (int q = col[j]; q < col[j + 1]; ++q) s -= value[q] * y[row[q]];
-      y[j] = s;
-    }
-    z.resize(std::size_t(m));
-    for (int d = 0; d < m; ++d) z[d] = y[perm[d]];
-  }
-};
-
 NewtonKrylov::NewtonKrylov(const Body& body, const Load& load)
-    : body_(body), load_(load), factor_(std::make_unique<Factor>()), work_(body.n()) {
+    : body_(body), load_(load), factor_(std::make_unique<SplitLdlt>()), work_(body.n()) {
   const auto& mx = load.free_x();
   const auto& my = load.free_y();
   for (std::int64_t i = 0; i < body.n(); ++i) {
@@ -163,7 +164,9 @@ void NewtonKrylov::build() {
     const double diag = P.coeff(d, d);
     P.coeffRef(d, d) = (diag > 1e-12 * mean ? diag : mean) + kShift * mean;
   }
-  factor_->set(P);
+  std::vector<double> key(dof_.size());  // bands of the factor by height
+  for (std::size_t d = 0; d < dof_.size(); ++d) key[d] = b.y[dof_[d] >> 1];
+  factor_->factorize(P, key);
 }
 
 void NewtonKrylov::write(std::ostream& out) const {
@@ -193,18 +196,23 @@ void NewtonKrylov::refresh(std::int64_t intact_bonds) {
     factorize();
 }
 
+// The gathers and scatters between the free degrees of freedom and the point fields run in
+// parallel (each d is its own entry): serial, they were a fifth of a GMRES product.
 void NewtonKrylov::gather_residual(const Fields& f, std::vector<double>& r) const {
+  const std::int64_t m = std::int64_t(dof_.size());
   r.resize(dof_.size());
-  for (std::size_t d = 0; d < dof_.size(); ++d) {
+#pragma omp parallel for schedule(static)
+  for (std::int64_t d = 0; d < m; ++d) {
     const std::int64_t i = dof_[d] >> 1;
     r[d] = (dof_[d] & 1) ? f.fy[i] + f.by[i] : f.fx[i] + f.bx[i];
   }
 }
 
 void NewtonKrylov::apply(const std::vector<double>& v, std::vector<double>& out) {
-  std::fill(work_.vx.begin(), work_.vx.end(), 0.0);
-  std::fill(work_.vy.begin(), work_.vy.end(), 0.0);
-  for (std::size_t d = 0; d < dof_.size(); ++d) {
+  const std::int64_t m = std::int64_t(dof_.size());
+  // Entries off the free degrees of freedom stay 0 (zeroed by the constructor of work_).
+#pragma omp parallel for schedule(static)
+  for (std::int64_t d = 0; d < m; ++d) {
     const std::int64_t i = dof_[d] >> 1;
     ((dof_[d] & 1) ? work_.vy[i] : work_.vx[i]) = v[d];
   }
@@ -212,15 +220,18 @@ void NewtonKrylov::apply(const std::vector<double>& v, std::vector<double>& out)
   stiffness_product(body_, stiffness_, work_.vx, work_.vy, work_.fx, work_.fy);
   probe_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.resize(dof_.size());
-  for (std::size_t d = 0; d < dof_.size(); ++d) {
+#pragma omp parallel for schedule(static)
+  for (std::int64_t d = 0; d < m; ++d) {
     const std::int64_t i = dof_[d] >> 1;
     out[d] = -((dof_[d] & 1) ? work_.fy[i] : work_.fx[i]);
   }
 }
 
 void NewtonKrylov::precondition(const std::vector<double>& r, std::vector<double>& z) const {
+  const std::int64_t m = std::int64_t(r.size());
   std::vector<double> w(r.size());
-  for (std::size_t d = 0; d < r.size(); ++d) w[d] = weight_[d] * r[d];
+#pragma omp parallel for simd schedule(static)
+  for (std::int64_t d = 0; d < m; ++d) w[d] = weight_[d] * r[d];
   factor_->solve(w, z);
 }
 
@@ -250,12 +261,15 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
     precondition(V[k], Z[k]);
     apply(Z[k], w);
     ++out.evaluations;
-    std::vector<double> h(k + 2, 0.0);
-    for (int i = 0; i <= k; ++i) {  // modified Gram-Schmidt
-      h[i] = dot(w, V[i]);
-      for (std::size_t d = 0; d < m; ++d) w[d] -= h[i] * V[i][d];
-    }
-    h[k + 1] = std::sqrt(dot(w, w));
+    // Classical Gram-Schmidt, twice (as stable as modified Gram-Schmidt): each pass is one
+    // sweep over the basis, in parallel, instead of k + 1 dependent ones.
+    std::vector<double> h, h2;
+    dots(V, k + 1, w, h);
+    subtract(V, k + 1, h, w);
+    dots(V, k + 1, w, h2);
+    subtract(V, k + 1, h2, w);
+    for (int i = 0; i <= k; ++i) h[i] += h2[i];
+    h.push_back(std::sqrt(dot(w, w)));
     for (int i = 0; i < k; ++i) {  // earlier rotations
       const double a = cs[i] * h[i] + sn[i] * h[i + 1];
       h[i + 1] = -sn[i] * h[i] + cs[i] * h[i + 1];
@@ -285,11 +299,13 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
     y[i] = s / H[i][i];
   }
   std::vector<double> x(m, 0.0);
-  for (int j = 0; j < k; ++j)
-    for (std::size_t d = 0; d < m; ++d) x[d] += y[j] * Z[j][d];
+#pragma omp parallel for schedule(static)
+  for (std::size_t d = 0; d < m; ++d)
+    for (int j = 0; j < k; ++j) x[d] += y[j] * Z[j][d];
 
   // Backtracking line search on the relative residual.
   std::vector<double> u0(m);
+#pragma omp parallel for schedule(static)
   for (std::size_t d = 0; d < m; ++d) {
     const std::int64_t i = dof_[d] >> 1;
     u0[d] = (dof_[d] & 1) ? f.uy[i] : f.ux[i];
@@ -299,6 +315,7 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
   const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
   double alpha = 1.0;
   for (int t = 0; t <= kBacktracks; ++t, alpha *= 0.5) {
+#pragma omp parallel for schedule(static)
     for (std::size_t d = 0; d < m; ++d) {
       const std::int64_t i = dof_[d] >> 1;
       ((dof_[d] & 1) ? f.uy[i] : f.ux[i]) = u0[d] + alpha * x[d];

@@ -12,7 +12,8 @@
 // equals that of the whole family. It has the continuum limit of the full operator, so the
 // preconditioned spectrum stays bounded as the grid is refined (28 CG iterations to 1e-8 on
 // the coarse §4.1 specimen against 297 with Jacobi), yet its factor is about 65 entries per
-// degree of freedom (the full family's would be about 560). It is built from the bond
+// degree of freedom (the full family's would be about 560); its solves run in parallel
+// bands (solvers/split_ldlt.hpp). It is built from the bond
 // coefficients at the start of the run (flaw cuts included) and rebuilt when an increment
 // has broken more than kRefactorShare of the bonds it was built with.
 #pragma once
@@ -29,6 +30,8 @@
 #include "solvers/loads/load.hpp"
 
 namespace pdp {
+
+class SplitLdlt;
 
 class NewtonKrylov {
  public:
@@ -64,7 +67,6 @@ class NewtonKrylov {
   static constexpr double kRefactorShare = 0.02;
 
  private:
-  struct Factor;
   void build();  // factorises from scale_ and near_coef_
   void gather_residual(const Fields& f, std::vector<double>& r) const;
   // A v = -J v, the negative tangent of stiffness_, on the free degrees of freedom.
@@ -75,7 +77,7 @@ class NewtonKrylov {
   const Load& load_;
   std::vector<std::int64_t> dof_;  // 2 i + component, for each free degree of freedom
   std::vector<double> weight_;     // the point volume of each free degree of freedom
-  std::unique_ptr<Factor> factor_;
+  std::unique_ptr<SplitLdlt> factor_;  // solvers/split_ldlt.hpp
   std::int64_t factored_intact_ = -1;  // intact bonds at the last factorisation
   std::vector<double> scale_;          // per point: family moment over short-bond moment
   std::vector<double> near_coef_;      // the short bonds' coefficients, in family order
