@@ -19,6 +19,11 @@ namespace {
 constexpr double kMaxDamping = 1.9;        // as adr.cpp: c^n < 2 (docs/model.md §6.2)
 constexpr std::int64_t kMeshBlock = 4096;  // points per partial sum of a mesh body
 constexpr int kNewtonFailures = 3;         // Newton attempts of an increment before ADR
+// An increment that Newton converged in at most this many steps was easy: the next doubles.
+constexpr int kQuickNewtonSteps = 5;
+// ... if it broke at most this share of solver.max_broken_share's bonds (so that twice the
+// increment is unlikely to break too many).
+constexpr double kGrowShare = 0.25;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -256,12 +261,16 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     pending_.broken = broken;
+    // Easy: converged at the first try, quickly, breaking few bonds. Breaks alone do not
+    // hold the increment: cracks growing stably break bonds in every increment, and holding
+    // increments then kept flawed specimens near min_increment for the whole crack growth.
+    const bool quick = relax_ ? it_ < max_it_ / 4 : it_ <= kQuickNewtonSteps;
+    const bool easy = pending_.cuts == 0 && pending_.relaxed == 0 && quick &&
+                      double(broken) <= kGrowShare * max_share_ * double(intact_);
     intact_ -= broken;
     rising_ = slope > 0;
     slope_ = slope;
     stress_ = stress;
-    const bool easy =
-        broken == 0 && pending_.cuts == 0 && pending_.relaxed == 0 && it_ < max_it_ / 4;
     level_ += h_;
     if (std::abs(end_ - level_) <= 1e-12 * std::abs(end_)) level_ = end_;
     uxp_.swap(ux0_);

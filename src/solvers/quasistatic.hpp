@@ -24,7 +24,8 @@
 // solver.min_increment, not stepped over). At min_increment a non-converging attempt ends the
 // path at a limit point (LimitPoint, naming the keys to change); too many breaks or a fall
 // there is accepted (sudden failure). An increment grows (x2, up to solver.max_increment)
-// after one that converged without cuts, breaks or ADR.
+// after one that converged without cuts or ADR, in at most kQuickNewtonSteps Newton steps (ADR:
+// a quarter of max_iterations), breaking at most a quarter of max_broken_share of the bonds.
 #pragma once
 
 #include <functional>
