@@ -26,6 +26,7 @@ constexpr double kShift = 1e-8;     // of the mean diagonal: rigid motions stay 
 constexpr std::int64_t kMeshBlock = 4096;
 
 constexpr std::int64_t kDotBlock = 2048;  // entries per partial sum of a dot product
+constexpr double kReorthogonalise = 0.7071;  // 1/sqrt(2)
 
 // h[i] = V[i] . w for i < k in one pass over w, per fixed block of entries and then in block
 // order: the same sums for any thread count.
@@ -261,15 +262,21 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
     precondition(V[k], Z[k]);
     apply(Z[k], w);
     ++out.evaluations;
-    // Classical Gram-Schmidt, twice (as stable as modified Gram-Schmidt): each pass is one
-    // sweep over the basis, in parallel, instead of k + 1 dependent ones.
+    // Classical Gram-Schmidt, one sweep over the basis in parallel instead of k + 1
+    // dependent ones, repeated where it cancelled most of w (Daniel, Gragg, Kaufman and
+    // Stewart's criterion: then as orthogonal as modified Gram-Schmidt).
     std::vector<double> h, h2;
+    const double before = std::sqrt(dot(w, w));
     dots(V, k + 1, w, h);
     subtract(V, k + 1, h, w);
-    dots(V, k + 1, w, h2);
-    subtract(V, k + 1, h2, w);
-    for (int i = 0; i <= k; ++i) h[i] += h2[i];
-    h.push_back(std::sqrt(dot(w, w)));
+    double after = std::sqrt(dot(w, w));
+    if (after < kReorthogonalise * before) {
+      dots(V, k + 1, w, h2);
+      subtract(V, k + 1, h2, w);
+      for (int i = 0; i <= k; ++i) h[i] += h2[i];
+      after = std::sqrt(dot(w, w));
+    }
+    h.push_back(after);
     for (int i = 0; i < k; ++i) {  // earlier rotations
       const double a = cs[i] * h[i] + sn[i] * h[i + 1];
       h[i + 1] = -sn[i] * h[i] + cs[i] * h[i + 1];
