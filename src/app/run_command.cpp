@@ -249,6 +249,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     } catch (const LimitPoint& e) {  // the quasi-static path ends: an outcome, not a failure
       ended = e.what();
       limit_point = true;
+      force_evaluations += sim->quasistatic()->stats().abandoned;  // no row holds them
       // The fields are back at the last converged increment: its frame ends the series.
       if (!rows.empty() && rows.back().step != last_frame) write_frame_of(rows.back());
       break;

@@ -94,6 +94,10 @@ void QuasiStaticSolver::restore_converged(Fields& f) {
 void QuasiStaticSolver::cut(Fields& f, const char* why) {
   const double h = 0.5 * h_;
   if (std::abs(h) < min_inc_ * (1 - 1e-12)) {
+    // The attempts that found the limit point are part of the run's cost (at least one
+    // attempt at min_increment iterated to max_iterations).
+    stats_.abandoned = pending_.evaluations;
+    stats_.evaluations += pending_.evaluations;
     restore_converged(f);
     throw LimitPoint(
         fmt::format("a limit point at load level {:.6g}: no increment beyond it converges ({}) "

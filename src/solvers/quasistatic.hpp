@@ -63,7 +63,8 @@ struct IncrementResult {
 
 struct QuasiStaticStats {
   int increments = 0, cuts = 0;
-  std::int64_t evaluations = 0;
+  std::int64_t evaluations = 0;  // of the converged increments and of the abandoned attempts
+  std::int64_t abandoned = 0;    // of the attempts of the increment a limit point ended
   double worst_residual = 0;
 };
 

@@ -293,6 +293,12 @@ TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   EXPECT_GT(std::abs(sim.quasistatic()->level()), 0.5 * 8.1e-5);  // it went up to the peak
   EXPECT_LT(std::abs(sim.quasistatic()->level()), std::abs(c.loading.end));
   EXPECT_EQ(sim.fields().ux, ux);  // the last converged state, not the failed attempt
+  // The attempts that found the limit point (one iterated to max_iterations) are counted.
+  std::int64_t in_rows = 0;
+  for (const auto& r : rows) in_rows += r.iterations;
+  const QuasiStaticStats& s = sim.quasistatic()->stats();
+  EXPECT_GE(s.abandoned, c.solver.max_iterations);
+  EXPECT_EQ(s.evaluations, in_rows + s.abandoned);
 }
 
 // Once the wing cracks of a flawed specimen grow, every increment breaks bonds, yet Newton
