@@ -25,7 +25,7 @@ constexpr double kArmijo = 1e-4;    // sufficient decrease of |R|
 constexpr double kShift = 1e-8;     // of the mean diagonal: rigid motions stay solvable
 constexpr std::int64_t kMeshBlock = 4096;
 
-constexpr std::int64_t kDotBlock = 2048;  // entries per partial sum of a dot product
+constexpr std::int64_t kDotBlock = 2048;     // entries per partial sum of a dot product
 constexpr double kReorthogonalise = 0.7071;  // 1/sqrt(2)
 
 // h[i] = V[i] . w for i < k in one pass over w, per fixed block of entries and then in block

@@ -13,9 +13,9 @@
 // preconditioned spectrum stays bounded as the grid is refined (28 CG iterations to 1e-8 on
 // the coarse §4.1 specimen against 297 with Jacobi), yet its factor is about 65 entries per
 // degree of freedom (the full family's would be about 560); its solves run in parallel
-// bands (solvers/split_ldlt.hpp). It is built from the bond
-// coefficients at the start of the run (flaw cuts included) and rebuilt when an increment
-// has broken more than kRefactorShare of the bonds it was built with.
+// bands (solvers/split_ldlt.hpp). It is built from the bond coefficients at the start of the
+// run (flaw cuts included) and rebuilt when an increment has broken more than kRefactorShare
+// of the bonds it was built with.
 #pragma once
 
 #include <cstdint>
