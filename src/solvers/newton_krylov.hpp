@@ -12,9 +12,10 @@
 // equals that of the whole family. It has the continuum limit of the full operator, so the
 // preconditioned spectrum stays bounded as the grid is refined (28 CG iterations to 1e-8 on
 // the coarse §4.1 specimen against 297 with Jacobi), yet its factor is about 65 entries per
-// degree of freedom (the full family's would be about 560). It is built from the bond
-// coefficients at the start of the run (flaw cuts included) and rebuilt when an increment
-// has broken more than kRefactorShare of the bonds it was built with.
+// degree of freedom (the full family's would be about 560); its solves run in parallel
+// bands (solvers/split_ldlt.hpp). It is built from the bond coefficients at the start of the
+// run (flaw cuts included) and rebuilt when an increment has broken more than kRefactorShare
+// of the bonds it was built with.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +30,8 @@
 #include "solvers/loads/load.hpp"
 
 namespace pdp {
+
+class SplitLdlt;
 
 class NewtonKrylov {
  public:
@@ -64,7 +67,6 @@ class NewtonKrylov {
   static constexpr double kRefactorShare = 0.02;
 
  private:
-  struct Factor;
   void build();  // factorises from scale_ and near_coef_
   void gather_residual(const Fields& f, std::vector<double>& r) const;
   // A v = -J v, the negative tangent of stiffness_, on the free degrees of freedom.
@@ -73,6 +75,9 @@ class NewtonKrylov {
   // Over the free degrees of freedom, summed per block of points in block order over the
   // strips (core/comm.hpp): the same bits for any number of ranks and threads.
   double dot(const std::vector<double>& a, const std::vector<double>& b) const;
+  // h[i] = V[i] . w for i < k, summed like dot, in one pass over w.
+  void dots(const std::vector<std::vector<double>>& V, int k, const std::vector<double>& w,
+            std::vector<double>& h) const;
 
   const Body& body_;
   const Load& load_;
@@ -81,7 +86,7 @@ class NewtonKrylov {
   std::vector<std::int64_t> block_first_;  // the first degree of freedom of each block, and the end
   std::vector<double> global_x_, global_y_;  // per point: its dofs' whole-body numbers, or -1
   std::int64_t dofs_ = 0;                    // free degrees of freedom of the whole body
-  std::unique_ptr<Factor> factor_;
+  std::unique_ptr<SplitLdlt> factor_;  // solvers/split_ldlt.hpp; on rank 0 alone over strips
   std::int64_t factored_intact_ = -1;  // intact bonds at the last factorisation
   std::vector<double> scale_;          // per point: family moment over short-bond moment
   std::vector<double> near_coef_;      // the short bonds' coefficients, in family order
