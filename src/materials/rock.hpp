@@ -112,6 +112,11 @@ struct RockElasticLaw {
     return env.work_over_c(s, env.beyond(s));
   }
   double damage(double s, const History&) const { return env.alpha(s); }  // Eq. 18
+
+  // LinearBand: in [s1c, s1t] Eq. 19 is g/c = (0 s + 1) s + 0 = s.
+  bool fresh(const History&) const { return true; }
+  double band_lo() const { return env.s1c; }
+  double band_hi() const { return env.s1t; }
 };
 static_assert(BondLaw<RockElasticLaw>);
 
@@ -173,6 +178,8 @@ struct Q16Extremes {
         s1c(e.s1c),
         dc((e.sc - e.s1c) / kTop),
         inv_dc(shrunk_inverse(e.s1c, e.sc)) {}
+  // Code 0 for both signs: never past the linear band.
+  static bool fresh(const History& h) { return h.codes == 0; }
   static std::uint32_t tensile(const History& h) { return h.codes & 0xffffu; }
   static std::uint32_t compressive(const History& h) { return h.codes >> 16; }
   // Arithmetic only, no select with arithmetic in an arm (see the top of this file).
@@ -252,10 +259,30 @@ struct RockIrreversibleLaw {
   double damage(double s, const History& h) const {
     return std::max(env.alpha(s_max_of(s, h)), env.alpha(s_min_of(s, h)));
   }
+
+  // LinearBand, with the 16-bit store: a fresh history (code 0, which decodes as 0) and s in
+  // [s1c, s1t] give s_h = s in the band, so g/c = s (1 - 0), and encode s as code 0 again.
+  // The float stores keep the exact extreme even in the band, so their history changes there.
+  bool fresh(const History& h) const
+    requires(P == HistoryPrecision::Q16)
+  {
+    return store.fresh(h);
+  }
+  double band_lo() const
+    requires(P == HistoryPrecision::Q16)
+  {
+    return env.s1c;
+  }
+  double band_hi() const
+    requires(P == HistoryPrecision::Q16)
+  {
+    return env.s1t;
+  }
 };
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Q16>>);
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp32>>);
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp64>>);
+static_assert(LinearBand<RockElasticLaw> && LinearBand<RockIrreversibleLaw<HistoryPrecision::Q16>>);
 static_assert(sizeof(RockIrreversibleLaw<HistoryPrecision::Q16>::History) == 4);
 static_assert(sizeof(RockIrreversibleLaw<HistoryPrecision::Fp32>::History) == 8);
 

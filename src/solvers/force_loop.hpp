@@ -65,12 +65,18 @@ inline bool bond_force(const Law& law, double c, double xix, double xiy, double 
 // Bonds of entry k for at most 64 cells of a row, columns [lo, hi): bit q - lo of `bits`
 // marks column q broken. Stored: the intact coefficients are ec[q] (an edge run),
 // else the entry's constant ck. Returns the bits of the bonds broken after this evaluation.
+// Flattened: every law function is inlined here whatever the translation unit's inlining
+// budget (force_model.cpp instantiates every law; once g++'s unit-growth limit was reached it
+// called RockEnvelope::secant out of line, and the loop of the default law ran unvectorised).
 template <bool Commit, bool Stored, BondLaw Law>
-inline std::uint64_t word_forces(const Law& law, double c, double xix, double xiy, double len,
-                                 double ck, const double* ec, std::uint64_t bits, std::int64_t lo,
-                                 std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
-                                 const double* ux, const double* uy, typename Law::History* h,
-                                 double* fx, double* fy) {
+[[gnu::flatten]] inline std::uint64_t word_forces(const Law& law, double c, double xix,
+                                                  double xiy, double len, double ck,
+                                                  const double* ec, std::uint64_t bits,
+                                                  std::int64_t lo, std::int64_t hi,
+                                                  std::int64_t row0, std::ptrdiff_t off,
+                                                  const double* ux, const double* uy,
+                                                  typename Law::History* h, double* fx,
+                                                  double* fy) {
   std::uint64_t now = 0;
   typename Law::History none{};
 #pragma omp simd reduction(| : now)
@@ -86,12 +92,104 @@ inline std::uint64_t word_forces(const Law& law, double c, double xix, double xi
   return now;
 }
 
+// Whether every bond of the chunk that is not broken has a fresh history (LinearBand).
+template <LinearBand Law>
+[[gnu::flatten]] inline bool chunk_fresh(const Law& law, const typename Law::History* h,
+                                         std::uint64_t bits, std::int64_t lo, std::int64_t hi,
+                                         std::int64_t row0) {
+  std::uint64_t stale = 0;
+#pragma omp simd reduction(| : stale)
+  for (std::int64_t q = lo; q < hi; ++q)
+    stale |= std::uint64_t(!law.fresh(h[row0 + q])) << (q - lo);
+  return (stale & ~bits) == 0;
+}
+
+// The chunk's bonds on a fresh history through the law's linear band, where g/c = s and the
+// history stays as it is: bond_force with g = s, the same arithmetic, so bitwise its forces.
+// Bonds whose stretch leaves the band add nothing here; their bits are returned, for the law.
+// Broken bonds add nothing and, unlike in word_forces, do not record their stretch: a broken
+// bond's history is never read again (the chunk skip below relies on the same).
+template <bool Stored, LinearBand Law>
+[[gnu::flatten]] inline std::uint64_t band_forces(const Law& law, double c, double xix,
+                                                  double xiy, double len, double ck,
+                                                  const double* ec, std::uint64_t bits,
+                                                  std::int64_t lo, std::int64_t hi,
+                                                  std::int64_t row0, std::ptrdiff_t off,
+                                                  const double* ux, const double* uy, double* fx,
+                                                  double* fy) {
+  const double s_lo = law.band_lo(), s_hi = law.band_hi();
+  std::uint64_t out = 0;
+#pragma omp simd reduction(| : out)
+  for (std::int64_t q = lo; q < hi; ++q) {
+    const std::int64_t i = row0 + q;
+    const double intact = Stored ? ec[q] : ck;  // loaded unconditionally, so a select below
+    const double etax = ux[i + off] - ux[i], etay = uy[i + off] - uy[i];
+    const double ex = xix + etax, ey = xiy + etay;
+    const double rr = std::sqrt(ex * ex + ey * ey);
+    const double s = bond_stretch(xix, xiy, len, etax, etay, rr);
+    const bool inside = (s >= s_lo) & (s <= s_hi);  // false for NaN: the law sees it
+    // Bits tested as integers throughout: g++ 12 does not vectorise a bool made of a bit.
+    const double cf = ((bits >> (q - lo)) & 1) | !inside ? 0.0 : intact;
+    const double scale = c * s * cf / rr;  // bond_force's c * g * cf / rr with g = s
+    fx[i] += scale * ex;
+    fy[i] += scale * ey;
+    out |= std::uint64_t(!inside) << (q - lo);
+  }
+  return out & ~bits;
+}
+
+// For a LinearBand law on the uniform grid, one bit per (entry, row, chunk of stencil_forces):
+// set while every bond of the chunk that is not broken is known to have a fresh history, so
+// that the force loop need not read the history there (4 bytes a bond a step, a quarter of
+// the band path's time). Kept beside the history by its owner; all clear (nothing known) is
+// always valid, so the owner forgets it when it replaces the history.
+struct FreshChunks {
+  std::int64_t words_per_row = 0;  // for the chunks of one (entry, row)
+  std::vector<std::uint64_t> bits;
+  void forget() { std::fill(bits.begin(), bits.end(), 0); }
+};
+
+// One chunk through the law: for a LinearBand law whose chunk is fresh, the band path and
+// then the law for the bonds that left the band (the others marked broken for that pass,
+// adding +0, their fresh histories left as they are: bitwise word_forces' result). `known`
+// (if not null) holds the chunk's FreshChunks bit `kbit`, updated when committing.
+template <bool Commit, bool Stored, BondLaw Law>
+inline std::uint64_t chunk_forces(const Law& law, double c, double xix, double xiy, double len,
+                                  double ck, const double* ec, std::uint64_t bits,
+                                  std::int64_t lo, std::int64_t hi, std::int64_t row0,
+                                  std::ptrdiff_t off, const double* ux, const double* uy,
+                                  typename Law::History* h, double* fx, double* fy,
+                                  std::uint64_t* known, std::uint64_t kbit) {
+  if constexpr (LinearBand<Law>) {
+    bool fresh = true;
+    if constexpr (Law::kHasHistory)
+      fresh = (known && (*known & kbit)) || chunk_fresh(law, h, bits, lo, hi, row0);
+    if (fresh) {
+      const std::uint64_t out = band_forces<Stored>(law, c, xix, xiy, len, ck, ec, bits, lo, hi,
+                                                    row0, off, ux, uy, fx, fy);
+      const std::uint64_t now =
+          out == 0 ? 0
+                   : word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, ~out, lo, hi,
+                                                 row0, off, ux, uy, h, fx, fy) &
+                         out;
+      if constexpr (Commit && Law::kHasHistory)
+        if (known) {
+          const bool still = out == 0 || chunk_fresh(law, h, bits | now, lo, hi, row0);
+          *known = still ? *known | kbit : *known & ~kbit;
+        }
+      return now;
+    }
+  }
+  return word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0, off, ux,
+                                     uy, h, fx, fy);
+}
+
 // Chunks whose bonds are all broken add nothing (their force terms are +-0) and are
 // skipped, so a broken-up region costs little; their history is not updated, and it is never
 // read again (a broken bond reports damage 1 and no energy).
 template <bool Commit, BondLaw Law>
 std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
-                            Fields& f) {
+                            Fields& f, FreshChunks* known) {
   const Lattice& L = body.lattice;
   const Stencil& st = body.stencil;
   GridBonds& gb = body.grid;
@@ -103,6 +201,13 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
   double* fx = f.fx.data();
   double* fy = f.fy.data();
   std::vector<std::int64_t> row_breaks(L.ny, 0);
+  const std::int64_t chunks = (L.nx - 2 * L.pad + 63) / 64, kwords = (chunks + 63) / 64;
+  if (!LinearBand<Law> || !Law::kHasHistory) known = nullptr;
+  if (known && (known->words_per_row != kwords ||
+                known->bits.size() != std::size_t(K * L.ny * kwords))) {
+    known->words_per_row = kwords;
+    known->bits.assign(std::size_t(K * L.ny * kwords), 0);
+  }
 
 #pragma omp parallel
   {
@@ -120,6 +225,7 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
         const std::ptrdiff_t off = body.offset[k];
         const double xix = st.xi_x[k], xiy = st.xi_y[k], len = st.len[k], ck = gb.entry_coef[k];
         std::uint64_t* words = gb.words(k, r);
+        std::uint64_t* kw = known ? known->bits.data() + (k * L.ny + r) * kwords : nullptr;
         typename Law::History* h = Law::kHasHistory ? hist.data() + k * n : nullptr;
         if (mixed)
           for (std::int64_t u = u0; u < u1; ++u) {
@@ -146,11 +252,14 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
             const std::uint64_t span =
                 hi - lo == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << (hi - lo)) - 1;
             if ((~bits & span) == 0) continue;  // all broken
+            const std::int64_t chunk = (lo - L.pad) >> 6;
+            std::uint64_t* known_word = kw ? kw + (chunk >> 6) : nullptr;
+            const std::uint64_t kbit = std::uint64_t(1) << (chunk & 63);
             const std::uint64_t now =
-                ec ? word_forces<Commit, true>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
-                                               off, ux, uy, h, fx, fy)
-                   : word_forces<Commit, false>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
-                                                off, ux, uy, h, fx, fy);
+                ec ? chunk_forces<Commit, true>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
+                                                off, ux, uy, h, fx, fy, known_word, kbit)
+                   : chunk_forces<Commit, false>(law, c, xix, xiy, len, ck, ec, bits, lo, hi,
+                                                 row0, off, ux, uy, h, fx, fy, known_word, kbit);
             breaks += std::popcount(now & ~bits);
             if constexpr (Commit) {
               words[w] |= now << shift;
@@ -273,11 +382,12 @@ void tangent_stiffness(const Body& body, const Law& law,
 // breaks bonds for good (zeroing their coefficient) and returns the number of directed bonds
 // that broke now. Trial (Commit = false): the forces of the same state with history and
 // coefficients read only; returns the bonds that committing this state would break.
+// `known`: the FreshChunks kept with this history (sized here), or null.
 template <bool Commit = true, BondLaw Law>
 std::int64_t internal_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
-                             Fields& f) {
+                             Fields& f, FreshChunks* known = nullptr) {
   return body.is_mesh() ? csr_forces<Commit>(body, law, hist, f)
-                        : stencil_forces<Commit>(body, law, hist, f);
+                        : stencil_forces<Commit>(body, law, hist, f, known);
 }
 
 }  // namespace pdp

@@ -23,11 +23,11 @@ class BondForces final : public ForceModel {
   // the strips (core/comm.hpp); on one rank both are nothing.
   std::int64_t compute(Fields& f) override {
     comm::exchange_halo(body_, f.ux, f.uy);
-    return comm::sum(body_.strip, internal_forces(body_, law_, hist_, f));
+    return comm::sum(body_.strip, internal_forces(body_, law_, hist_, f, &fresh_));
   }
   std::int64_t trial(Fields& f) override {
     comm::exchange_halo(body_, f.ux, f.uy);
-    return comm::sum(body_.strip, internal_forces<false>(body_, law_, hist_, f));
+    return comm::sum(body_.strip, internal_forces<false>(body_, law_, hist_, f, &fresh_));
   }
   void tangent(const Fields& f, BondStiffness& k) const override {
     tangent_stiffness(body_, law_, hist_, f, k);
@@ -43,12 +43,14 @@ class BondForces final : public ForceModel {
   void read_history(std::istream& in) override {
     in.read(reinterpret_cast<char*>(hist_.data()),
             std::streamsize(hist_.size() * sizeof(typename Law::History)));
+    fresh_.forget();
   }
 
  private:
   Law law_;
   Body& body_;
   HistoryArray<typename Law::History> hist_;
+  FreshChunks fresh_;  // what the force loop knows of hist_
 };
 
 template <class Law>

@@ -1,10 +1,13 @@
-// Properties of the force loop: Newton's third law, and no dependence on the thread count.
+// Properties of the force loop: Newton's third law, no dependence on the thread count, and the
+// linear-band path giving bitwise the law's own result.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <omp.h>
 
 #include "io/case_toml.hpp"
+#include "materials/rock.hpp"
+#include "solvers/force_loop.hpp"
 #include "model/build_body.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/run.hpp"
@@ -78,6 +81,81 @@ TEST(ForceLoop, SameResultWithOneAndTwoThreads) {
   EXPECT_EQ(broken[0], broken[1]);
   EXPECT_EQ(ux[0], ux[1]);  // bitwise: per-point sums in a fixed order, row-ordered reductions
   EXPECT_EQ(uy[0], uy[1]);
+}
+
+namespace {
+
+// A law without its LinearBand members, so that the force loop takes every bond through it.
+template <class Law>
+struct WithoutBand {
+  Law law;
+  using History = typename Law::History;
+  static constexpr bool kHasHistory = Law::kHasHistory;
+  double g_over_c(double s, History& h) const { return law.g_over_c(s, h); }
+  double slope_over_c(double s, const History& h) const { return law.slope_over_c(s, h); }
+  bool breaks(double s, const History& h) const { return law.breaks(s, h); }
+  double work_over_c(double s, const History& h) const { return law.work_over_c(s, h); }
+  double damage(double s, const History& h) const { return law.damage(s, h); }
+};
+
+// Steps of a growing non-uniform deformation, committed and trial, through the law and through
+// the same law without its band: bonds enter and leave the band, are damaged and break.
+template <class Law>
+void expect_band_path_is_the_law(const Law& law, const Case& c) {
+  static_assert(LinearBand<Law> && !LinearBand<WithoutBand<Law>>);
+  Body b[2] = {body_of(c), body_of(c)};
+  const WithoutBand<Law> plain{law};
+  using H = typename Law::History;
+  HistoryArray<H> hist[2] = {zeroed_history<H>(b[0].bond_slots()),
+                             zeroed_history<H>(b[0].bond_slots())};
+  FreshChunks known;
+  Fields f[2] = {Fields(b[0].n()), Fields(b[0].n())};
+  std::int64_t broken = 0;
+  for (int step = 1; step <= 12; ++step) {
+    for (int k = 0; k < 2; ++k)
+      for (std::int64_t i = 0; i < b[k].n(); ++i) {
+        if (!b[k].present(i)) continue;
+        const double x = b[k].x[i], y = b[k].y[i], a = 2.5e-6 * step;
+        f[k].ux[i] = a * std::sin(300 * x + 50 * y) + 1e-4 * step * x;
+        f[k].uy[i] = a * std::cos(200 * y) - 3e-4 * step * y;
+      }
+    const std::int64_t trial = internal_forces<false>(b[0], law, hist[0], f[0], &known);
+    EXPECT_EQ(trial, internal_forces<false>(b[1], plain, hist[1], f[1]));
+    EXPECT_EQ(f[0].fx, f[1].fx);
+    const std::int64_t now = internal_forces(b[0], law, hist[0], f[0], &known);
+    EXPECT_EQ(now, trial);
+    EXPECT_EQ(now, internal_forces(b[1], plain, hist[1], f[1]));
+    broken += now;
+    EXPECT_EQ(f[0].fx, f[1].fx) << "step " << step;  // bitwise
+    EXPECT_EQ(f[0].fy, f[1].fy) << "step " << step;
+    EXPECT_EQ(b[0].grid.broken, b[1].grid.broken);
+  }
+  EXPECT_GT(broken, 0);
+  if constexpr (Law::kHasHistory) {
+    // Histories agree on every bond not broken (a broken bond's is never read again), and
+    // some left the band.
+    std::int64_t damaged = 0;
+    const int K = b[0].stencil.size();
+    for (int k = 0; k < K; ++k)
+      for (std::int64_t i = 0; i < b[0].n(); ++i) {
+        const std::int64_t r = i / b[0].lattice.nx, col = i % b[0].lattice.nx;
+        if (!b[0].present(i) || b[0].grid.is_broken(k, r, col)) continue;
+        const std::size_t at = std::size_t(k * b[0].n() + i);
+        EXPECT_EQ(hist[0][at].codes, hist[1][at].codes);
+        damaged += !law.fresh(hist[0][at]);
+      }
+    EXPECT_GT(damaged, 0);
+  }
+}
+
+}  // namespace
+
+TEST(ForceLoop, LinearBandPathIsBitwiseTheLaw) {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  expect_band_path_is_the_law(RockIrreversibleLaw<HistoryPrecision::Q16>(c.material), c);
+  c.material.history = History::Elastic;
+  expect_band_path_is_the_law(RockElasticLaw(c.material), c);
 }
 
 }  // namespace pdp
