@@ -29,7 +29,8 @@ concept BondLaw = requires(const L law, double s, typename L::History& h, const 
 
 // Optional: a linear band of stretches [band_lo(), band_hi()] where, on a bond whose history is
 // fresh(h), g/c = s exactly (bitwise), the bond does not break and g_over_c leaves the history
-// as it is. The force loop then evaluates such bonds with PMB's arithmetic (solvers/force_loop.hpp).
+// as it is. The force loop then evaluates such bonds with PMB's arithmetic
+// (solvers/force_loop.hpp).
 template <class L>
 concept LinearBand = BondLaw<L> && requires(const L law, const typename L::History& h) {
   { law.fresh(h) } -> std::convertible_to<bool>;

@@ -263,21 +263,9 @@ struct RockIrreversibleLaw {
   // LinearBand, with the 16-bit store: a fresh history (code 0, which decodes as 0) and s in
   // [s1c, s1t] give s_h = s in the band, so g/c = s (1 - 0), and encode s as code 0 again.
   // The float stores keep the exact extreme even in the band, so their history changes there.
-  bool fresh(const History& h) const
-    requires(P == HistoryPrecision::Q16)
-  {
-    return store.fresh(h);
-  }
-  double band_lo() const
-    requires(P == HistoryPrecision::Q16)
-  {
-    return env.s1c;
-  }
-  double band_hi() const
-    requires(P == HistoryPrecision::Q16)
-  {
-    return env.s1t;
-  }
+  bool fresh(const History& h) const requires(P == HistoryPrecision::Q16) { return store.fresh(h); }
+  double band_lo() const requires(P == HistoryPrecision::Q16) { return env.s1c; }
+  double band_hi() const requires(P == HistoryPrecision::Q16) { return env.s1t; }
 };
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Q16>>);
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp32>>);

@@ -69,14 +69,10 @@ inline bool bond_force(const Law& law, double c, double xix, double xiy, double 
 // budget (force_model.cpp instantiates every law; once g++'s unit-growth limit was reached it
 // called RockEnvelope::secant out of line, and the loop of the default law ran unvectorised).
 template <bool Commit, bool Stored, BondLaw Law>
-[[gnu::flatten]] inline std::uint64_t word_forces(const Law& law, double c, double xix,
-                                                  double xiy, double len, double ck,
-                                                  const double* ec, std::uint64_t bits,
-                                                  std::int64_t lo, std::int64_t hi,
-                                                  std::int64_t row0, std::ptrdiff_t off,
-                                                  const double* ux, const double* uy,
-                                                  typename Law::History* h, double* fx,
-                                                  double* fy) {
+[[gnu::flatten]] inline std::uint64_t word_forces(
+    const Law& law, double c, double xix, double xiy, double len, double ck, const double* ec,
+    std::uint64_t bits, std::int64_t lo, std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
+    const double* ux, const double* uy, typename Law::History* h, double* fx, double* fy) {
   std::uint64_t now = 0;
   typename Law::History none{};
 #pragma omp simd reduction(| : now)
@@ -110,13 +106,12 @@ template <LinearBand Law>
 // Broken bonds add nothing and, unlike in word_forces, do not record their stretch: a broken
 // bond's history is never read again (the chunk skip below relies on the same).
 template <bool Stored, LinearBand Law>
-[[gnu::flatten]] inline std::uint64_t band_forces(const Law& law, double c, double xix,
-                                                  double xiy, double len, double ck,
-                                                  const double* ec, std::uint64_t bits,
-                                                  std::int64_t lo, std::int64_t hi,
-                                                  std::int64_t row0, std::ptrdiff_t off,
-                                                  const double* ux, const double* uy, double* fx,
-                                                  double* fy) {
+[[gnu::flatten]] inline std::uint64_t band_forces(const Law& law, double c, double xix, double xiy,
+                                                  double len, double ck, const double* ec,
+                                                  std::uint64_t bits, std::int64_t lo,
+                                                  std::int64_t hi, std::int64_t row0,
+                                                  std::ptrdiff_t off, const double* ux,
+                                                  const double* uy, double* fx, double* fy) {
   const double s_lo = law.band_lo(), s_hi = law.band_hi();
   std::uint64_t out = 0;
 #pragma omp simd reduction(| : out)
@@ -155,11 +150,11 @@ struct FreshChunks {
 // (if not null) holds the chunk's FreshChunks bit `kbit`, updated when committing.
 template <bool Commit, bool Stored, BondLaw Law>
 inline std::uint64_t chunk_forces(const Law& law, double c, double xix, double xiy, double len,
-                                  double ck, const double* ec, std::uint64_t bits,
-                                  std::int64_t lo, std::int64_t hi, std::int64_t row0,
-                                  std::ptrdiff_t off, const double* ux, const double* uy,
-                                  typename Law::History* h, double* fx, double* fy,
-                                  std::uint64_t* known, std::uint64_t kbit) {
+                                  double ck, const double* ec, std::uint64_t bits, std::int64_t lo,
+                                  std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
+                                  const double* ux, const double* uy, typename Law::History* h,
+                                  double* fx, double* fy, std::uint64_t* known,
+                                  std::uint64_t kbit) {
   if constexpr (LinearBand<Law>) {
     bool fresh = true;
     if constexpr (Law::kHasHistory)
@@ -169,8 +164,8 @@ inline std::uint64_t chunk_forces(const Law& law, double c, double xix, double x
                                                     row0, off, ux, uy, fx, fy);
       const std::uint64_t now =
           out == 0 ? 0
-                   : word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, ~out, lo, hi,
-                                                 row0, off, ux, uy, h, fx, fy) &
+                   : word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, ~out, lo, hi, row0,
+                                                 off, ux, uy, h, fx, fy) &
                          out;
       if constexpr (Commit && Law::kHasHistory)
         if (known) {
@@ -180,8 +175,8 @@ inline std::uint64_t chunk_forces(const Law& law, double c, double xix, double x
       return now;
     }
   }
-  return word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0, off, ux,
-                                     uy, h, fx, fy);
+  return word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0, off, ux, uy,
+                                     h, fx, fy);
 }
 
 // Chunks whose bonds are all broken add nothing (their force terms are +-0) and are
@@ -203,8 +198,8 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
   std::vector<std::int64_t> row_breaks(L.ny, 0);
   const std::int64_t chunks = (L.nx - 2 * L.pad + 63) / 64, kwords = (chunks + 63) / 64;
   if (!LinearBand<Law> || !Law::kHasHistory) known = nullptr;
-  if (known && (known->words_per_row != kwords ||
-                known->bits.size() != std::size_t(K * L.ny * kwords))) {
+  if (known &&
+      (known->words_per_row != kwords || known->bits.size() != std::size_t(K * L.ny * kwords))) {
     known->words_per_row = kwords;
     known->bits.assign(std::size_t(K * L.ny * kwords), 0);
   }
@@ -258,8 +253,8 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
             const std::uint64_t now =
                 ec ? chunk_forces<Commit, true>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
                                                 off, ux, uy, h, fx, fy, known_word, kbit)
-                   : chunk_forces<Commit, false>(law, c, xix, xiy, len, ck, ec, bits, lo, hi,
-                                                 row0, off, ux, uy, h, fx, fy, known_word, kbit);
+                   : chunk_forces<Commit, false>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
+                                                 off, ux, uy, h, fx, fy, known_word, kbit);
             breaks += std::popcount(now & ~bits);
             if constexpr (Commit) {
               words[w] |= now << shift;

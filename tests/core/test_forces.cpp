@@ -7,8 +7,8 @@
 
 #include "io/case_toml.hpp"
 #include "materials/rock.hpp"
-#include "solvers/force_loop.hpp"
 #include "model/build_body.hpp"
+#include "solvers/force_loop.hpp"
 #include "solvers/force_model.hpp"
 #include "solvers/run.hpp"
 
