@@ -51,8 +51,9 @@ void force_loop(benchmark::State& state, const char* model) {
   }();
   HistoryArray<typename Law::History> hist;
   if constexpr (Law::kHasHistory) hist.assign(std::size_t(b.bond_slots()), {});
+  FreshChunks known;  // kept across passes, as the solver keeps it
   const std::int64_t bonds = b.bonds();
-  for (auto _ : state) benchmark::DoNotOptimize(internal_forces(b, law, hist, f));
+  for (auto _ : state) benchmark::DoNotOptimize(internal_forces(b, law, hist, f, &known));
   state.SetItemsProcessed(state.iterations() * bonds);
 }
 
