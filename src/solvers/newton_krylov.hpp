@@ -86,7 +86,7 @@ class NewtonKrylov {
   std::vector<std::int64_t> block_first_;  // the first degree of freedom of each block, and the end
   std::vector<double> global_x_, global_y_;  // per point: its dofs' whole-body numbers, or -1
   std::int64_t dofs_ = 0;                    // free degrees of freedom of the whole body
-  std::unique_ptr<SplitLdlt> factor_;  // solvers/split_ldlt.hpp; on rank 0 alone over strips
+  std::unique_ptr<SplitLdlt> factor_;        // solvers/split_ldlt.hpp; on rank 0 alone over strips
   std::int64_t factored_intact_ = -1;  // intact bonds at the last factorisation
   std::vector<double> scale_;          // per point: family moment over short-bond moment
   std::vector<double> near_coef_;      // the short bonds' coefficients, in family order
