@@ -81,17 +81,25 @@ stop_ranks() {
   done
 }
 
+# Runs the case on 2 ranks into DIR (with the further arguments) and stops every rank once
+# its frame FRAME is written.
+stop_at_frame() {
+  local dir=$1 frame=$2
+  shift 2
+  mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$dir" "$@" &
+  local launcher=$!
+  for _ in $(seq 1 600); do
+    [ -s "$dir/frames/$frame" ] && break
+    sleep 0.05
+  done
+  stop_ranks "$dir"
+  wait "$launcher" || true
+}
+
 # 3. Stopped under MPI (SIGTERM to each rank), resumed on the same N: as the serial run.
 sed -i -e 's/^steps = .*/steps = 3000/' -e 's/^every = .*/every = 300/' "$work/case.toml"
 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/long"
-mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/stopped" &
-launcher=$!
-for _ in $(seq 1 600); do
-  [ -s "$work/stopped/frames/frame_000300.pvtu" ] && break
-  sleep 0.05
-done
-stop_ranks "$work/stopped"
-wait "$launcher" || true
+stop_at_frame "$work/stopped" frame_000300.pvtu
 [ -s "$work/stopped/checkpoint_r0.bin" ] && [ -s "$work/stopped/checkpoint_r1.bin" ] ||
   fail "no per-rank checkpoints after SIGTERM: $(ls "$work/stopped"), last row $(tail -n 1 "$work/stopped/response.csv")"
 grep -q '"status": "stopped (resume with: mpirun -np 2 pdpipe run --resume' "$work/stopped/summary.json" ||
@@ -117,14 +125,7 @@ same "$work/long" "$work/stopped"
 nk=(--set 'solver.kind="quasistatic"' --set loading.end=-7e-5 --set solver.max_increment=1e-5
     --set output.every=1)
 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk-long" "${nk[@]}"
-mpi 2 "$pdpipe" "${run[@]}" "$work/case.toml" -o "$work/nk-stopped" "${nk[@]}" &
-launcher=$!
-for _ in $(seq 1 600); do
-  [ -s "$work/nk-stopped/frames/frame_000002.pvtu" ] && break
-  sleep 0.05
-done
-stop_ranks "$work/nk-stopped"
-wait "$launcher" || true
+stop_at_frame "$work/nk-stopped" frame_000002.pvtu "${nk[@]}"
 [ -s "$work/nk-stopped/checkpoint_r1.bin" ] || fail "no Newton checkpoints after SIGTERM"
 mpi 2 "$pdpipe" run --resume "$work/nk-stopped" --no-render --quiet
 same "$work/nk-long" "$work/nk-stopped"
