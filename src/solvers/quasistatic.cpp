@@ -24,6 +24,9 @@ constexpr int kQuickNewtonSteps = 5;
 // ... if it broke at most this share of solver.max_broken_share's bonds (so that twice the
 // increment is unlikely to break too many).
 constexpr double kGrowShare = 0.25;
+// An ADR attempt whose residual is back above this many times its least, while it would
+// break more than solver.max_broken_share of the bonds, runs away into a snap.
+constexpr double kRunaway = 2.0;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -149,6 +152,7 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   comm::block_sums(body_, {&num, &den, &res, &ref}, sums);
   const double sn = sums[0], sd = sums[1], sr = sums[2], sf = sums[3];
   const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
+  residual_ = first ? residual : std::min(residual_, residual);  // for the runaway test
   if (residual < tol_ || (sr == 0.0)) return residual;  // converged: leave u as evaluated
 
   // A non-positive quotient (a softening mode dominates) keeps the last damping rather than
@@ -239,6 +243,13 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
         }
       } else if (!std::isfinite(residual))
         cut(f, "the iteration diverged");
+      else if (relax_ && double(would_break) > max_share_ * double(intact_) &&
+               residual > kRunaway * residual_)
+        // Past a limit point the damped dynamics of ADR leaves the unstable equilibrium for
+        // the snap: the residual rises again while ever more bonds pass their critical
+        // stretch, for as long as max_iterations lasts (thousands of passes). Such an attempt
+        // is cut at once; at min_increment that ends the path at the limit point.
+        cut(f, "the relaxation runs away: its residual rises and too many bonds would break");
       else if (it_ >= max_it_)
         cut(f, fmt::format("residual {:.3g} after solver.max_iterations", residual).c_str());
       continue;

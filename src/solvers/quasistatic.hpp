@@ -18,7 +18,9 @@
 // iterates every attempt with solver.inner = "adr".
 //
 // Increments adapt: an attempt is rejected and its increment halved when it does not converge
-// (solver.max_iterations ADR iterations), when it would break more than
+// (solver.max_iterations ADR iterations, or sooner when ADR runs away: its residual back
+// above twice its least while more than solver.max_broken_share of the bonds would break, the
+// damped dynamics falling into the snap past a limit point), when it would break more than
 // solver.max_broken_share of the intact bonds, or when its secant slope of the stress falls
 // under half the last increment's (a peak is near: it is approached down to
 // solver.min_increment, not stepped over). At min_increment a non-converging attempt ends the
@@ -117,7 +119,9 @@ class QuasiStaticSolver {
   std::vector<double> fpx_, fpy_;  // F^(n-1) of the ADR iteration, free DOFs
   bool relax_ = true;              // this increment iterates by ADR (Newton failed, or not asked)
   int newton_failures_ = 0;        // Newton attempts of this increment that failed
-  double residual_ = 0, eta_ = 0;  // Newton: residual of the iterate, GMRES forcing term
+  // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
+  // residual (the runaway test), eta_ unused.
+  double residual_ = 0, eta_ = 0;
   std::int64_t would_break_ = 0;   // Newton: of the iterate's trial evaluation
   QuasiStaticStats stats_;
 };

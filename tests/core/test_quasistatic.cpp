@@ -276,7 +276,7 @@ namespace pdp {
 TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   Case c = small_compression();
   c.loading.end = -1.6e-4;  // twice the peak's load level
-  c.solver.max_iterations = 400;
+  c.solver.max_iterations = 4000;
   Simulation sim(c, body_of(c));
   std::vector<StepRecord> rows;
   std::vector<double> ux;
@@ -293,11 +293,14 @@ TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   EXPECT_GT(std::abs(sim.quasistatic()->level()), 0.5 * 8.1e-5);  // it went up to the peak
   EXPECT_LT(std::abs(sim.quasistatic()->level()), std::abs(c.loading.end));
   EXPECT_EQ(sim.fields().ux, ux);  // the last converged state, not the failed attempt
-  // The attempts that found the limit point (one iterated to max_iterations) are counted.
+  // The attempts that found the limit point are counted. Past the peak ADR's damped dynamics
+  // runs into the snap (its residual rises again while bonds pass their critical stretch):
+  // the attempt is given up then, not after max_iterations (before, it iterated to them).
   std::int64_t in_rows = 0;
   for (const auto& r : rows) in_rows += r.iterations;
   const QuasiStaticStats& s = sim.quasistatic()->stats();
-  EXPECT_GE(s.abandoned, c.solver.max_iterations);
+  EXPECT_GT(s.abandoned, 0);
+  EXPECT_LT(s.abandoned, c.solver.max_iterations / 4);
   EXPECT_EQ(s.evaluations, in_rows + s.abandoned);
 }
 
