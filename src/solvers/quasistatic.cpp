@@ -153,7 +153,7 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   const double sn = sums[0], sd = sums[1], sr = sums[2], sf = sums[3];
   const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
   residual_ = first ? residual : std::min(residual_, residual);  // for the runaway test
-  if (residual < tol_ || (sr == 0.0)) return residual;  // converged: leave u as evaluated
+  if (residual < tol_ || (sr == 0.0)) return residual;           // converged: leave u as evaluated
 
   // A non-positive quotient (a softening mode dominates) keeps the last damping rather than
   // none: undamped, the iterates of an unstable increment would oscillate for long.

@@ -122,7 +122,7 @@ class QuasiStaticSolver {
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
   // residual (the runaway test), eta_ unused.
   double residual_ = 0, eta_ = 0;
-  std::int64_t would_break_ = 0;   // Newton: of the iterate's trial evaluation
+  std::int64_t would_break_ = 0;  // Newton: of the iterate's trial evaluation
   QuasiStaticStats stats_;
 };
 
