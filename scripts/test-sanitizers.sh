@@ -21,8 +21,4 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressi
 cd "$build"
 # Left out: the two whole-run physics tests (12000 and 2 x 6000 steps). They run the same force
 # loop and integrators as the shorter tests, and take most of the sanitizer budget (minutes of CPU).
-# And QuasiStatic.IncrementsGrowBackWhileCracksGrow: it counts how often a cracking path's
-# increment doubles, which happens once in 30 breaking increments of the Release build's path;
-# the -O1 build rounds onto a path where it does not. Its code runs in the other quasi-static
-# tests here, and the test itself in the Release ctest.
-ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.|QuasiStatic\.IncrementsGrowBackWhileCracksGrow$)' --output-on-failure -j2 --timeout 900
+ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.)' --output-on-failure -j2 --timeout 900

@@ -18,12 +18,6 @@ namespace pdp {
 namespace {
 constexpr double kMaxDamping = 1.9;        // as adr.cpp: c^n < 2 (docs/model.md §6.2)
 constexpr std::int64_t kMeshBlock = 4096;  // points per partial sum of a mesh body
-constexpr int kNewtonFailures = 3;         // Newton attempts of an increment before ADR
-// An increment that Newton converged in at most this many steps was easy: the next doubles.
-constexpr int kQuickNewtonSteps = 5;
-// ... if it broke at most this share of solver.max_broken_share's bonds (so that twice the
-// increment is unlikely to break too many).
-constexpr double kGrowShare = 0.25;
 // An ADR attempt whose residual is back above this many times its least, while it would
 // break more than solver.max_broken_share of the bonds, runs away into a snap.
 constexpr double kRunaway = 2.0;
@@ -42,15 +36,23 @@ void put_vec(std::ostream& out, const std::vector<double>& v) {
 void get_vec(std::istream& in, std::vector<double>& v) {
   in.read(reinterpret_cast<char*>(v.data()), std::streamsize(v.size() * sizeof(double)));
 }
+IncrementControl::Rules rules(const Case& kase) {
+  IncrementControl::Rules r;
+  r.displacement = kase.loading.kind == LoadingKind::Displacement;
+  r.end = r.displacement ? kase.loading.end : 1.0;
+  r.max_increment = kase.solver.max_increment;
+  r.min_increment = kase.solver.min_increment;
+  r.max_broken_share = kase.solver.max_broken_share;
+  r.max_iterations = kase.solver.max_iterations;
+  return r;
+}
 }  // namespace
 
 QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const Load& load)
     : body_(body),
       load_(load),
-      displacement_(kase.loading.kind == LoadingKind::Displacement),
-      end_(displacement_ ? kase.loading.end : 1.0),
+      control_(rules(kase)),
       tol_(kase.solver.tolerance),
-      max_inc_(kase.solver.max_increment),
       min_inc_(kase.solver.min_increment),
       max_share_(kase.solver.max_broken_share),
       max_it_(kase.solver.max_iterations),
@@ -63,12 +65,11 @@ QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const L
       fpy_(body.n(), 0.0) {
   intact_ = comm::sum(body.strip, body.bonds()) - body.prebroken;  // prebroken: the whole body's
   if (kase.solver.inner == InnerSolver::Newton) nk_ = std::make_unique<NewtonKrylov>(body, load);
-  h_ = std::copysign(std::min(max_inc_, std::abs(end_)), end_);
 }
 
 void QuasiStaticSolver::start_attempt(Fields& f) {
   // Linear extrapolation of the path to the new level: exact while the response is linear.
-  const double r = have_prev_ ? h_ / last_h_ : 0.0;
+  const double r = have_prev_ ? control_.h() / control_.last_h() : 0.0;
   const auto& mx = load_.free_x();
   const auto& my = load_.free_y();
   const std::int64_t n = body_.n();
@@ -78,7 +79,7 @@ void QuasiStaticSolver::start_attempt(Fields& f) {
     f.uy[i] = uy0_[i] + my[i] * r * (uy0_[i] - uyp_[i]);
     f.vx[i] = f.vy[i] = 0.0;
   }
-  apply_load(f, level_ + h_);
+  apply_load(f, control_.level() + control_.h());
   in_attempt_ = true;
   first_ = true;
   it_ = 0;
@@ -90,13 +91,12 @@ void QuasiStaticSolver::restore_converged(Fields& f) {
   f.uy = uy0_;
   std::fill(f.vx.begin(), f.vx.end(), 0.0);
   std::fill(f.vy.begin(), f.vy.end(), 0.0);
-  apply_load(f, level_);
+  apply_load(f, control_.level());
   in_attempt_ = false;
 }
 
 void QuasiStaticSolver::cut(Fields& f, const char* why) {
-  const double h = 0.5 * h_;
-  if (std::abs(h) < min_inc_ * (1 - 1e-12)) {
+  if (!control_.halve()) {
     // The attempts that found the limit point are part of the run's cost (at least one
     // attempt at min_increment iterated to max_iterations).
     stats_.abandoned = pending_.evaluations;
@@ -107,9 +107,8 @@ void QuasiStaticSolver::cut(Fields& f, const char* why) {
                     "even at solver.min_increment = {:.4g}, so the last row is the peak of the "
                     "equilibrium path; to look further, raise solver.max_iterations (now {}), "
                     "lower solver.min_increment or loosen solver.tolerance (now {:.3g})",
-                    level_, why, min_inc_, max_it_, tol_));
+                    control_.level(), why, min_inc_, max_it_, tol_));
   }
-  h_ = h;
   ++pending_.cuts;
   ++stats_.cuts;
   start_attempt(f);
@@ -212,8 +211,7 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
                                   IncrementResult& out) {
   if (!in_attempt_) {
     pending_ = IncrementResult{};
-    const double left = end_ - level_;
-    if (std::abs(h_) > std::abs(left)) h_ = left;
+    control_.begin_increment();
     if (nk_) nk_->refresh(intact_);
     relax_ = !nk_;
     newton_failures_ = 0;
@@ -233,8 +231,7 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
       if (!relax_ && (std::isnan(residual) || it_ >= kNewtonSteps)) {
         // A smaller increment usually lets Newton through; after kNewtonFailures failures,
         // or at the floor, the increment is relaxed instead.
-        const bool at_floor = std::abs(0.5 * h_) < min_inc_ * (1 - 1e-12);
-        if (++newton_failures_ < kNewtonFailures && !at_floor) {
+        if (!control_.relax_after_newton(++newton_failures_)) {
           cut(f, "Newton did not converge");
         } else {
           relax_ = true;
@@ -254,18 +251,14 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
         cut(f, fmt::format("residual {:.3g} after solver.max_iterations", residual).c_str());
       continue;
     }
-    const bool at_floor = std::abs(0.5 * h_) < min_inc_ * (1 - 1e-12);
     // The stress in the loading direction (Load::stress is positive in compression).
     const double stress = load_.stress(f) * (load_.sense() == Sense::Compression ? 1.0 : -1.0);
-    if (!at_floor && double(would_break) > max_share_ * double(intact_)) {
+    const auto verdict = control_.judge(stress, double(would_break), double(intact_));
+    if (verdict == IncrementControl::Verdict::TooManyBreaks) {
       cut(f, "too many bonds break");
       continue;
     }
-    // Near a peak the slope of the response falls fast: an increment whose secant slope is
-    // under half the last one's (a fall after a rise included) is halved, so the peak is
-    // approached in increments down to min_increment instead of stepped over.
-    const double slope = (stress - stress_) / std::abs(h_);
-    if (!at_floor && displacement_ && rising_ && slope < 0.5 * slope_) {
+    if (verdict == IncrementControl::Verdict::SlopeFalls) {
       cut(f, "the slope of the response falls: a peak is near");
       continue;
     }
@@ -276,27 +269,22 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     pending_.broken = broken;
-    // Easy: converged at the first try, quickly, breaking few bonds. Breaks alone do not
-    // hold the increment: cracks growing stably break bonds in every increment, and holding
-    // increments then kept flawed specimens near min_increment for the whole crack growth.
-    const bool quick = relax_ ? it_ < max_it_ / 4 : it_ <= kQuickNewtonSteps;
-    const bool easy = pending_.cuts == 0 && pending_.relaxed == 0 && quick &&
-                      double(broken) <= kGrowShare * max_share_ * double(intact_);
+    IncrementControl::Attempt done;
+    done.cuts = pending_.cuts;
+    done.relaxed = pending_.relaxed;
+    done.adr = relax_;
+    done.iterations = it_;
+    done.broken = broken;
+    done.intact = intact_;
+    control_.accept(stress, done);
     intact_ -= broken;
-    rising_ = slope > 0;
-    slope_ = slope;
-    stress_ = stress;
-    level_ += h_;
-    if (std::abs(end_ - level_) <= 1e-12 * std::abs(end_)) level_ = end_;
     uxp_.swap(ux0_);
     uyp_.swap(uy0_);
     ux0_ = f.ux;
     uy0_ = f.uy;
     have_prev_ = true;
-    last_h_ = h_;
-    if (easy) h_ = std::copysign(std::min(max_inc_, 2.0 * std::abs(h_)), h_);
     in_attempt_ = false;
-    pending_.level = level_;
+    pending_.level = control_.level();
     ++stats_.increments;
     stats_.evaluations += pending_.evaluations;
     stats_.worst_residual = std::max(stats_.worst_residual, residual);
@@ -306,9 +294,11 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
 }
 
 void QuasiStaticSolver::write(std::ostream& out) const {
-  put(out, level_), put(out, last_h_), put(out, stress_), put(out, slope_), put(out, rising_);
+  // The controller's state in the order of the fields it replaced (the format is unchanged).
+  const IncrementControl::State& c = control_.state();
+  put(out, c.level), put(out, c.last_h), put(out, c.stress), put(out, c.slope), put(out, c.rising);
   put(out, have_prev_);
-  put(out, intact_), put(out, in_attempt_), put(out, first_), put(out, h_), put(out, damping_);
+  put(out, intact_), put(out, in_attempt_), put(out, first_), put(out, c.h), put(out, damping_);
   put(out, it_), put(out, pending_), put(out, stats_);
   put(out, residual_), put(out, eta_), put(out, would_break_), put(out, relax_);
   put(out, newton_failures_);
@@ -317,9 +307,10 @@ void QuasiStaticSolver::write(std::ostream& out) const {
 }
 
 void QuasiStaticSolver::read(std::istream& in) {
-  get(in, level_), get(in, last_h_), get(in, stress_), get(in, slope_), get(in, rising_);
+  IncrementControl::State& c = control_.state();
+  get(in, c.level), get(in, c.last_h), get(in, c.stress), get(in, c.slope), get(in, c.rising);
   get(in, have_prev_);
-  get(in, intact_), get(in, in_attempt_), get(in, first_), get(in, h_), get(in, damping_);
+  get(in, intact_), get(in, in_attempt_), get(in, first_), get(in, c.h), get(in, damping_);
   get(in, it_), get(in, pending_), get(in, stats_);
   get(in, residual_), get(in, eta_), get(in, would_break_), get(in, relax_);
   get(in, newton_failures_);

@@ -17,7 +17,8 @@
 // damping from the Rayleigh quotient of Eqs. 32-33, kept when that turns non-positive), which alone
 // iterates every attempt with solver.inner = "adr".
 //
-// Increments adapt: an attempt is rejected and its increment halved when it does not converge
+// Increments adapt (solvers/increment_control.hpp holds the rules): an attempt is rejected and
+// its increment halved when it does not converge
 // (solver.max_iterations ADR iterations, or sooner when ADR runs away: its residual back
 // above twice its least while more than solver.max_broken_share of the bonds would break, the
 // damped dynamics falling into the snap past a limit point), when it would break more than
@@ -39,6 +40,7 @@
 #include "core/body.hpp"
 #include "core/case.hpp"
 #include "solvers/force_model.hpp"
+#include "solvers/increment_control.hpp"
 #include "solvers/loads/load.hpp"
 #include "solvers/newton_krylov.hpp"
 
@@ -78,8 +80,8 @@ class QuasiStaticSolver {
   // attempt's state for a checkpoint, when `stop` returns true (polled every iteration).
   bool increment(Fields& f, ForceModel& forces, const std::function<bool()>& stop,
                  IncrementResult& out);
-  bool finished() const { return level_ == end_; }
-  double level() const { return level_; }
+  bool finished() const { return control_.finished(); }
+  double level() const { return control_.level(); }
   const QuasiStaticStats& stats() const { return stats_; }
 
   void write(std::ostream& out) const;
@@ -101,19 +103,18 @@ class QuasiStaticSolver {
   const Body& body_;
   const Load& load_;
   std::unique_ptr<NewtonKrylov> nk_;  // set for solver.inner = "newton"
-  bool displacement_;
-  double end_, tol_, max_inc_, min_inc_, max_share_;
+  IncrementControl control_;          // the increment rules and the path's committed level, stress
+  double tol_, min_inc_, max_share_;
   int max_it_;
   double lambda_;
 
   // Committed history of the path.
-  double level_ = 0, last_h_ = 0, stress_ = 0, slope_ = 0;  // stress along the load
-  bool rising_ = false, have_prev_ = false;
+  bool have_prev_ = false;
   std::int64_t intact_ = 0;
   std::vector<double> ux0_, uy0_, uxp_, uyp_;  // last and previous converged displacements
   // The current attempt.
   bool in_attempt_ = false, first_ = true;
-  double h_ = 0, damping_ = 0;
+  double damping_ = 0;
   int it_ = 0;
   IncrementResult pending_;
   std::vector<double> fpx_, fpy_;  // F^(n-1) of the ADR iteration, free DOFs

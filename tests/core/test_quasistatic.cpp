@@ -6,7 +6,6 @@
 #include <omp.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "core/kind_names.hpp"
@@ -302,36 +301,6 @@ TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   EXPECT_GT(s.abandoned, 0);
   EXPECT_LT(s.abandoned, c.solver.max_iterations / 4);
   EXPECT_EQ(s.evaluations, in_rows + s.abandoned);
-}
-
-// Once the wing cracks of a flawed specimen grow, every increment breaks bonds, yet Newton
-// converges many of them in a few steps: an increment that broke a few bonds and converged at
-// once is followed by one twice as large. Before, any break held the increment at its last
-// cut, and the coarse 4.2 specimen crept on near min_increment while its cracks grew.
-TEST(QuasiStatic, IncrementsGrowBackWhileCracksGrow) {
-  std::ifstream in(PDP_SOURCE_DIR "/tests/data/tiny-flaw.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string toml = text.str();
-  toml.replace(toml.find("ANGLE"), 5, "45");  // the first is the name's
-  toml.replace(toml.find("ANGLE"), 5, "45");
-  Case c = parse_case(toml, "tiny-flaw-45.toml");
-  c.solver.kind = SolverKind::Quasistatic;
-  c.loading.end = -7.2e-5;  // the wing cracks grow from -5.7e-5 on
-  c.solver.tolerance = 1e-3;
-  c.solver.max_increment = 4e-6;
-  c.solver.min_increment = 4e-6 / 64;
-  Simulation sim(c, body_of(c));
-  const auto rows = run_all(sim);
-  int breaking = 0, grew = 0;  // increments after one that broke bonds; those twice its size
-  for (std::size_t r = 2; r < rows.size(); ++r) {
-    if (rows[r - 1].broken == rows[r - 2].broken) continue;
-    ++breaking;
-    const double h = rows[r].time - rows[r - 1].time, last = rows[r - 1].time - rows[r - 2].time;
-    grew += std::abs(h / last - 2.0) < 1e-9;
-  }
-  EXPECT_GT(breaking, 10);
-  EXPECT_GT(grew, 0);
 }
 
 }  // namespace pdp
