@@ -28,6 +28,12 @@ bool IncrementControl::relax_after_newton(int failures) const {
   return failures >= kNewtonFailures || at_floor();
 }
 
+bool IncrementControl::newton_stalled(double residual, double ratio, double tolerance,
+                                      int steps_left) {
+  return residual >= tolerance && residual < kStallBand * tolerance && ratio < 1 &&
+         std::log(tolerance / residual) / std::log(ratio) > kStallMargin * steps_left;
+}
+
 double IncrementControl::slope_to(double stress) const {
   return (stress - s_.stress) / std::abs(s_.h);
 }

@@ -47,6 +47,10 @@ class IncrementControl {
   // is unlikely to break too many).
   static constexpr double kGrowShare = 0.25;
 
+  // Within this many times the tolerance a Newton step too slow to reach it in this many times
+  // the steps left means a stall (a single slow step can be followed by fast ones).
+  static constexpr double kStallBand = 10.0, kStallMargin = 2.0;
+
   explicit IncrementControl(const Rules& rules);
 
   double h() const { return s_.h; }
@@ -64,6 +68,14 @@ class IncrementControl {
   // A Newton attempt failed, the `failures`-th of this increment: true hands it to ADR, false
   // halves it.
   bool relax_after_newton(int failures) const;
+  // A Newton attempt at `residual`, whose last step multiplied it by `ratio` (< 1), has
+  // stalled: near the tolerance, yet at that rate it would take more than kStallMargin times
+  // `steps_left` steps to reach it.
+  // Where bonds cross their history's kink in numbers Newton gains a few per mille per step
+  // for the rest of its steps (hundreds of passes) and then fails; it gives up at once instead
+  // (on the coarse 4.1 specimen no attempt this stops would have converged: the path stays the
+  // same). Far from the tolerance (from rest) slow steps come before fast ones: no stall.
+  static bool newton_stalled(double residual, double ratio, double tolerance, int steps_left);
   // A converged attempt reaching `stress` that would break `would_break` of `intact` bonds.
   Verdict judge(double stress, double would_break, double intact) const;
   // Commits the converged attempt judged Accept: the level moves on, the increment may grow.

@@ -196,9 +196,12 @@ double QuasiStaticSolver::newton(Fields& f, ForceModel& forces, std::int64_t& wo
     force_s += s.force_s;
     ++it_;
     if (!s.descent) return std::nan("");
+    const double ratio = s.residual / residual_;
+    // Stalled (IncrementControl::newton_stalled): fails now rather than after kNewtonSteps.
+    if (IncrementControl::newton_stalled(s.residual, ratio, tol_, kNewtonSteps - it_))
+      return std::nan("");
     // Eisenstat-Walker forcing (their choice 2): tight as Newton converges, never tighter
     // than reaching the tolerance needs.
-    const double ratio = s.residual / residual_;
     eta_ = std::max(std::min(0.1, std::max(0.9 * ratio * ratio, 0.5 * tol_ / s.residual)), 1e-8);
     residual_ = s.residual;
     would_break_ = s.would_break;

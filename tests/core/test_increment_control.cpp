@@ -146,6 +146,23 @@ TEST(IncrementControl, HalvesDownToMinIncrementThenReportsALimitPoint) {
   EXPECT_EQ(c.level(), 0.0);  // nothing was committed
 }
 
+// Residuals of Newton steps from the coarse 4.1 specimen near its peak (tolerance 1e-3).
+TEST(IncrementControl, NewtonStallsWhenItsRateCannotReachTheToleranceInTheStepsLeft) {
+  const double tol = 1e-3;
+  // Step 13: 1.55606e-3 -> 1.55401e-3, about 330 more steps at that rate, 17 left. (It went
+  // on to fail at step 14, no descent.)
+  EXPECT_TRUE(IncrementControl::newton_stalled(1.55401e-3, 1.55401 / 1.55606, tol, 17));
+  EXPECT_FALSE(IncrementControl::newton_stalled(1.55401e-3, 1.55401 / 1.55606, tol, 170));
+  // The small specimen of test_quasistatic.cpp (tolerance 1e-4), step 5: 1.6737e-4 ->
+  // 1.6467e-4, about 31 more steps, 25 left: within the margin, and it did converge.
+  EXPECT_FALSE(IncrementControl::newton_stalled(1.6467e-4, 1.6467 / 1.6737, 1e-4, 25));
+  // Step 2: 1.45906e-3 -> 1.38694e-3, about 6 more steps at that rate (it converged at 3).
+  EXPECT_FALSE(IncrementControl::newton_stalled(1.38694e-3, 1.38694 / 1.45906, tol, 28));
+  // From rest (the first increment), 0.947 -> 0.903: slow, but far from the tolerance.
+  EXPECT_FALSE(IncrementControl::newton_stalled(0.902753, 0.902753 / 0.947342, tol, 28));
+  EXPECT_FALSE(IncrementControl::newton_stalled(0.99e-3, 0.999, tol, 0));  // converged
+}
+
 TEST(IncrementControl, LandsOnLoadingEndExactly) {
   IncrementControl::Rules r = compression();
   r.end = -2.97e-4;  // not a multiple of the increment, and not exact in binary
