@@ -21,6 +21,9 @@ constexpr std::int64_t kMeshBlock = 4096;  // points per partial sum of a mesh b
 // An ADR attempt whose residual is back above this many times its least, while it would
 // break more than solver.max_broken_share of the bonds, runs away into a snap.
 constexpr double kRunaway = 2.0;
+// ... once it has spent this fraction of max_iterations: before, a converging ADR rings (its
+// residual can double for a while on a small specimen whose share is a few bonds).
+constexpr int kRunawayAfter = 10;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -243,7 +246,8 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
         }
       } else if (!std::isfinite(residual))
         cut(f, "the iteration diverged");
-      else if (relax_ && double(would_break) > max_share_ * double(intact_) &&
+      else if (relax_ && it_ >= max_it_ / kRunawayAfter &&
+               double(would_break) > max_share_ * double(intact_) &&
                residual > kRunaway * residual_)
         // Past a limit point the damped dynamics of ADR leaves the unstable equilibrium for
         // the snap: the residual rises again while ever more bonds pass their critical

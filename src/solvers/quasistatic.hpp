@@ -18,10 +18,10 @@
 // iterates every attempt with solver.inner = "adr".
 //
 // Increments adapt (solvers/increment_control.hpp holds the rules): an attempt is rejected and
-// its increment halved when it does not converge
-// (solver.max_iterations ADR iterations, or sooner when ADR runs away: its residual back
-// above twice its least while more than solver.max_broken_share of the bonds would break, the
-// damped dynamics falling into the snap past a limit point), when it would break more than
+// its increment halved when it does not converge (solver.max_iterations ADR iterations, or
+// sooner when ADR runs away: after a tenth of them, its residual back above twice its least
+// while more than solver.max_broken_share of the bonds would break, the damped dynamics
+// falling into the snap past a limit point), when it would break more than
 // solver.max_broken_share of the intact bonds, or when its secant slope of the stress falls
 // under half the last increment's (a peak is near: it is approached down to
 // solver.min_increment, not stepped over). At min_increment a non-converging attempt ends the
@@ -29,6 +29,8 @@
 // there is accepted (sudden failure). An increment grows (x2, up to solver.max_increment)
 // after one that converged without cuts or ADR, in at most kQuickNewtonSteps Newton steps (ADR:
 // a quarter of max_iterations), breaking at most a quarter of max_broken_share of the bonds.
+// A Newton attempt also fails early when it stalls near the tolerance
+// (IncrementControl::newton_stalled).
 #pragma once
 
 #include <functional>

@@ -299,7 +299,7 @@ TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   for (const auto& r : rows) in_rows += r.iterations;
   const QuasiStaticStats& s = sim.quasistatic()->stats();
   EXPECT_GT(s.abandoned, 0);
-  EXPECT_LT(s.abandoned, c.solver.max_iterations / 4);
+  EXPECT_LT(s.abandoned, c.solver.max_iterations);
   EXPECT_EQ(s.evaluations, in_rows + s.abandoned);
 }
 
