@@ -1,5 +1,5 @@
 // `pdpipe bench`: bond updates per second of a full step (force loop + ADR update) on a
-// synthetic square plate (PMB or rock law) under traction, fp64. Bonds are directed family entries, as
+// synthetic square plate (PMB or rock law) under traction, in fp64 or fp32 (--precision). Bonds are directed family entries, as
 // LAMMPS counts them, so the figure compares with LAMMPS PERI's.
 #include <chrono>
 #include <cmath>
@@ -34,6 +34,7 @@ int bench_command(const BenchArgs& args) {
   c.loading.sigma_x = 1e6;
   c.solver.kind = SolverKind::Adr;
   c.solver.steps = args.steps;
+  c.solver.precision = args.precision;
   const auto geo = case_geometry(c);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -59,6 +60,7 @@ int bench_command(const BenchArgs& args) {
   j["m"] = args.m;
   j["model"] = name_of(args.model);
   if (args.model == MaterialModel::Rock) j["history_precision"] = name_of(args.history_precision);
+  j["precision"] = name_of(args.precision);
   j["bonds"] = bonds;
   j["steps"] = args.steps;
   j["threads"] = omp_get_max_threads();

@@ -89,6 +89,7 @@ struct BenchArgs {
   int m = 4, steps = 100, threads = 0;
   MaterialModel model = MaterialModel::Pmb;  // rock: the elastic range, full arithmetic
   HistoryPrecision history_precision = kDefaultHistoryPrecision;  // rock's history storage
+  Precision precision = Precision::Fp64;  // the force sweep's arithmetic (solver.precision)
 };
 int bench_command(const BenchArgs& args);
 

@@ -136,6 +136,13 @@ int main(int argc, char** argv) {
       ->add_option("--history-precision", bench.history_precision,
                    "Rock law's history storage (material.history_precision)")
       ->transform(CLI::CheckedTransformer(precisions));
+  std::map<std::string, pdp::Precision> sweeps;
+  for (const auto& name : pdp::names_of<pdp::Precision>())
+    sweeps[name] = *pdp::enum_named<pdp::Precision>(name);
+  bench_cmd
+      ->add_option("--precision", bench.precision,
+                   "Arithmetic of the force sweep's bonds (solver.precision)")
+      ->transform(CLI::CheckedTransformer(sweeps));
 
   GeometryArgs geo;
   auto* geo_cmd = app.add_subcommand("geometry", "Build the material points of a case and write them, without solving");

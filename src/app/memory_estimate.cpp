@@ -70,14 +70,16 @@ double edge_cells(const Case& kase, const CaseGeometry& geometry, int reach, dou
 // free masks (2 doubles), ADR's previous force (2 doubles), the observables of a frame (one
 // double per scalar field asked for), and the frame's VTK copy (point 3 doubles, cell offset
 // and connectivity 2 x 8 bytes, type 1 byte, index 8 bytes, region 4 bytes, one double per
-// scalar field and three for the displacement).
+// scalar field and three for the displacement); an fp32 sweep's float copy of the displacement
+// (2 floats, solver.precision).
 double point_bytes(const Case& kase) {
   const int scalars = int(kase.output.has(OutputField::Damage)) +
                       int(kase.output.has(OutputField::BondDamage)) +
                       int(kase.output.has(OutputField::StrainEnergyDensity));
   const bool adr = kase.solver.kind != SolverKind::Explicit;
   return 6 * 8 + 1 + (kase.grid.kind == GridKind::Mesh ? 0 : 4) + 8 * 8 + 2 * 8 +
-         (adr ? 2 * 8 : 0) + scalars * 8 +
+         (adr ? 2 * 8 : 0) + (kase.solver.precision == Precision::Fp32 ? 2 * 4 : 0) +
+         scalars * 8 +
          (3 * 8 + 2 * 8 + 1 + 8 + 4 + scalars * 8 +
           (kase.output.has(OutputField::Displacement) ? 24 : 0));
 }

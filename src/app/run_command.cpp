@@ -345,6 +345,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
   j["dt"] = kase.solver.dt;
   j["dt_unit"] = kase.solver.kind == SolverKind::Explicit ? "s" : "pseudo step (ADR)";
   j["solver"] = name_of(kase.solver.kind);
+  j["precision"] = name_of(kase.solver.precision);
   if (const QuasiStaticSolver* qs = sim->quasistatic()) {
     // With force_evaluations (rejected attempts and commits included) the solver's cost.
     j["tolerance"] = kase.solver.tolerance;

@@ -25,6 +25,9 @@ enum class LoadingKind { Displacement, Traction };  // boundary layers or edge t
 enum class Lateral { Free, Fixed };                 // layer x displacement
 enum class SolverKind { Adr, Explicit, Quasistatic };
 enum class InnerSolver { Adr, Newton };  // the quasi-static solver's iteration
+// Arithmetic of the force sweep's bonds (docs/precision.md): double, or float with each
+// point's force sum in double.
+enum class Precision { Fp64, Fp32 };
 enum class FlawKind { Straight, Sinusoid, Polyline };
 enum class OutputField { Damage, BondDamage, StrainEnergyDensity, Displacement };
 constexpr int kOutputFields = 4;
@@ -112,6 +115,7 @@ struct SolverSpec {
   int max_iterations = 20000;  // ADR iterations per attempt
   double max_broken_share = 1e-3;
   bool surface_correction = true;
+  Precision precision = Precision::Fp64;
   bool operator==(const SolverSpec&) const = default;
 };
 

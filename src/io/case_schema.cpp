@@ -304,6 +304,12 @@ std::vector<KeyDef<Case>> make_case_keys() {
   k.push_back(boolean<C>(
       "solver.surface_correction", "energy-method surface correction (docs/model.md §5)",
       [](C & c) -> auto& { return c.solver.surface_correction; }));
+  k.push_back(choice<Precision, C>(
+      "solver.precision",
+      "arithmetic of the force sweep's bonds: doubles, or floats (stretch, law and force of "
+      "each bond in float, each point's force sum in double; about 1.5x to 2x faster, error "
+      "in README \"Run time against error\"); adr and explicit only (docs/precision.md)",
+      [](C & c) -> auto& { return c.solver.precision; }));
   k.push_back(integer<C>(
       "output.every", "steps", 0, 1e9,
       "a frame every this many steps (0: the final frame only); the final "
@@ -449,6 +455,15 @@ std::vector<CaseRule> make_rules() {
                                        "solver.kind = \"{}\" moves the layers at "
                                        "loading.rate: remove it, got {:g}",
                                        name_of(c.solver.kind), c.loading.end));
+       }});
+  r.push_back(
+      {"`solver.precision = \"fp32\"` with `solver.kind = \"adr\"` or `\"explicit\"` only",
+       [](const Case& c) {
+         if (c.solver.precision == Precision::Fp32 && c.solver.kind == SolverKind::Quasistatic)
+           throw CaseError("solver.precision",
+                           "\"fp32\" is for solver.kind = \"adr\" and \"explicit\": the "
+                           "quasi-static solver's residual does not fall below the rounding "
+                           "of float bond forces (docs/precision.md); use \"fp64\"");
        }});
   r.push_back(
       {"quasi-static: `solver.tolerance` > 0 and 0 < `solver.min_increment` <= "

@@ -1,15 +1,22 @@
 // The one small interface every bond law implements (cf. CabanaPD's force models): a value
 // type, built once per material, whose member functions the generic force loop in
 // solvers/force_loop.hpp inlines. All functions are dimensionless: they work with g/c, the
-// scalar bond force divided by the micromodulus c, so a law never needs to know c.
+// scalar bond force divided by the micromodulus c, so a law never needs to know c. A law
+// computes in its Real, double or float (solver.precision, docs/precision.md); the history it
+// keeps does not depend on it.
 #pragma once
 
 #include <concepts>
 
 namespace pdp {
 
+// The History of a law that keeps none (one type for both arithmetics of the law).
+struct NoHistory {};
+
 template <class L>
-concept BondLaw = requires(const L law, double s, typename L::History& h, const typename L::History& ch) {
+concept BondLaw = requires(const L law, typename L::Real s, typename L::History& h,
+                           const typename L::History& ch) {
+  typename L::Real;  // the arithmetic of the force sweep: double or float
   // Per-bond state the law carries between steps; an empty struct means none is stored.
   typename L::History;
   { L::kHasHistory } -> std::convertible_to<bool>;
@@ -34,8 +41,8 @@ concept BondLaw = requires(const L law, double s, typename L::History& h, const 
 template <class L>
 concept LinearBand = BondLaw<L> && requires(const L law, const typename L::History& h) {
   { law.fresh(h) } -> std::convertible_to<bool>;
-  { law.band_lo() } -> std::convertible_to<double>;
-  { law.band_hi() } -> std::convertible_to<double>;
+  { law.band_lo() } -> std::convertible_to<typename L::Real>;
+  { law.band_hi() } -> std::convertible_to<typename L::Real>;
 };
 
 }  // namespace pdp

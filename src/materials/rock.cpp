@@ -46,36 +46,38 @@ double parabola_k(double s1, double s2, double sf) {
 
 }  // namespace
 
-RockEnvelope::RockEnvelope(const MaterialSpec& m) {
+RockEnvelope rock_envelope(const MaterialSpec& m) {
   require_positive("material.E", m.E);
   require_positive("material.ft", m.ft);
   require_positive("material.fc", m.fc);
   require_shape("t", m.gamma_t, m.beta_t);
   require_shape("c", m.gamma_c, m.beta_c);
 
-  s2t = m.ft / m.E;  // Eq. 14
-  s1t = m.gamma_t * s2t;  // Eq. 15
-  st = m.beta_t * s2t;
-  s2c = -m.fc / m.E;  // Eq. 14, negative in compression
-  s1c = m.gamma_c * s2c;  // Eq. 15
-  sc = m.beta_c * s2c;
+  RockEnvelope e;
+  e.s2t = m.ft / m.E;  // Eq. 14
+  e.s1t = m.gamma_t * e.s2t;  // Eq. 15
+  e.st = m.beta_t * e.s2t;
+  e.s2c = -m.fc / m.E;  // Eq. 14, negative in compression
+  e.s1c = m.gamma_c * e.s2c;  // Eq. 15
+  e.sc = m.beta_c * e.s2c;
 
-  const double kc = parabola_k(s1c, s2c, sc);  // Eq. 12
-  A = kc;
-  B = -2.0 * kc * s2c;
-  C = kc * sc * (2.0 * s2c - sc);
-  const double kt = parabola_k(s1t, s2t, st);  // Eq. 13
-  D = kt;
-  Ep = -2.0 * kt * s2t;
-  F = kt * st * (2.0 * s2t - st);
+  const double kc = parabola_k(e.s1c, e.s2c, e.sc);  // Eq. 12
+  e.A = kc;
+  e.B = -2.0 * kc * e.s2c;
+  e.C = kc * e.sc * (2.0 * e.s2c - e.sc);
+  const double kt = parabola_k(e.s1t, e.s2t, e.st);  // Eq. 13
+  e.D = kt;
+  e.Ep = -2.0 * kt * e.s2t;
+  e.F = kt * e.st * (2.0 * e.s2t - e.st);
 
   // docs/model.md §4: w = s1^2/2 + integral from s1 to s of the parabola.
-  A3 = A / 3.0;
-  B2 = B / 2.0;
-  Kc = 0.5 * s1c * s1c - ((A3 * s1c + B2) * s1c + C) * s1c;
-  D3 = D / 3.0;
-  Ep2 = Ep / 2.0;
-  Kt = 0.5 * s1t * s1t - ((D3 * s1t + Ep2) * s1t + F) * s1t;
+  e.A3 = e.A / 3.0;
+  e.B2 = e.B / 2.0;
+  e.Kc = 0.5 * e.s1c * e.s1c - ((e.A3 * e.s1c + e.B2) * e.s1c + e.C) * e.s1c;
+  e.D3 = e.D / 3.0;
+  e.Ep2 = e.Ep / 2.0;
+  e.Kt = 0.5 * e.s1t * e.s1t - ((e.D3 * e.s1t + e.Ep2) * e.s1t + e.F) * e.s1t;
+  return e;
 }
 
 }  // namespace pdp

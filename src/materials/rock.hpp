@@ -25,123 +25,153 @@
 namespace pdp {
 
 // The loading envelope of one material: the stretches of Eqs. 14-15 and the parabola
-// constants of Eqs. 12-13, all divided by c. Compression stretches are negative.
-struct RockEnvelope {
-  double s1t, s2t, st;  // tension: end of linear band, peak, fracture (0 < s1t < s2t < st)
-  double s1c, s2c, sc;  // compression: the same, negative (sc < s2c < s1c < 0)
-  double A, B, C;       // compression parabola g/c = A s^2 + B s + C (Eq. 12)
-  double D, Ep, F;      // tension parabola g/c = D s^2 + E' s + F (Eq. 13); Ep is E'
+// constants of Eqs. 12-13, all divided by c, in the arithmetic T of the force sweep (double,
+// or float for solver.precision = "fp32": every constant rounded once). Compression stretches
+// are negative.
+template <class T>
+struct BasicRockEnvelope;
+// The envelope of a material in doubles: validates the parameters (throws CaseError naming the
+// offending key) and computes the constants once.
+BasicRockEnvelope<double> rock_envelope(const MaterialSpec& m);
+
+template <class T>
+struct BasicRockEnvelope {
+  T s1t, s2t, st;  // tension: end of linear band, peak, fracture (0 < s1t < s2t < st)
+  T s1c, s2c, sc;  // compression: the same, negative (sc < s2c < s1c < 0)
+  T A, B, C;       // compression parabola g/c = A s^2 + B s + C (Eq. 12)
+  T D, Ep, F;      // tension parabola g/c = D s^2 + E' s + F (Eq. 13); Ep is E'
   // Antiderivative constants: w/c = ((A/3 s + B/2) s + C) s + Kc on the compression parabola,
   // Kc chosen so w is continuous at s1c (docs/model.md §4); likewise Kt for tension.
-  double A3, B2, Kc;
-  double D3, Ep2, Kt;
+  T A3, B2, Kc;
+  T D3, Ep2, Kt;
 
-  // Validates the parameters and throws CaseError naming the offending key.
-  explicit RockEnvelope(const MaterialSpec& m);
+  BasicRockEnvelope() = default;
+  // rock_envelope(m) in T.
+  explicit BasicRockEnvelope(const MaterialSpec& m) : BasicRockEnvelope(rock_envelope(m)) {}
+  // The envelope of another arithmetic, each constant rounded to T.
+  template <class U>
+  explicit BasicRockEnvelope(const BasicRockEnvelope<U>& e)
+      : s1t(T(e.s1t)), s2t(T(e.s2t)), st(T(e.st)), s1c(T(e.s1c)), s2c(T(e.s2c)), sc(T(e.sc)),
+        A(T(e.A)), B(T(e.B)), C(T(e.C)), D(T(e.D)), Ep(T(e.Ep)), F(T(e.F)), A3(T(e.A3)),
+        B2(T(e.B2)), Kc(T(e.Kc)), D3(T(e.D3)), Ep2(T(e.Ep2)), Kt(T(e.Kt)) {}
 
   // True past the fracture stretches, where the bond is broken for good.
-  bool beyond(double s) const { return (s > st) | (s < sc); }
+  bool beyond(T s) const { return (s > st) | (s < sc); }
 
   // Coefficients of g/c = (q s + l) s + k on the piece of Eq. 19 holding s; all zero when the
   // bond is broken (past st or sc, or `broken` for a reason the caller knows).
   struct Piece {
-    double q, l, k;
+    T q, l, k;
   };
-  Piece piece(double s, bool broken) const {
+  Piece piece(T s, bool broken) const {
     const bool t = s > s1t, c = s < s1c, off = broken | beyond(s);
-    return {off ? 0.0 : t ? D : c ? A : 0.0,   // Eqs. 12-13
-            off ? 0.0 : t ? Ep : c ? B : 1.0,  // linear band: g/c = s
-            off ? 0.0 : t ? F : c ? C : 0.0};
+    return {off ? T(0) : t ? D : c ? A : T(0),   // Eqs. 12-13
+            off ? T(0) : t ? Ep : c ? B : T(1),  // linear band: g/c = s
+            off ? T(0) : t ? F : c ? C : T(0)};
   }
 
   // Eq. 19: g/c on the loading envelope, 0 past st and sc.
-  double g_over_c(double s) const {
+  T g_over_c(T s) const {
     const Piece p = piece(s, false);
     return (p.q * s + p.l) * s + p.k;
   }
 
   // The secant g/(c s) = 1 - alpha(s), in Eq. 18's form D1 s + E1 + F1/s: 1 in the linear band
   // (k = 0 there, and the denominator is never 0), 0 for a broken bond.
-  double secant(double s, bool broken = false) const {
+  T secant(T s, bool broken = false) const {
     const Piece p = piece(s, broken);
     // k = 0 in the band, so s + 1 at s = 0 only avoids 0/0 (not a select of s or 1: x/1 folds).
-    return p.q * s + p.l + p.k / (s + (s == 0.0 ? 1.0 : 0.0));  // Eq. 18
+    return p.q * s + p.l + p.k / (s + (s == T(0) ? T(1) : T(0)));  // Eq. 18
   }
   // d(g/c)/ds on the envelope (Eq. 19 differentiated), 0 past st and sc.
-  double slope_over_c(double s) const {
+  T slope_over_c(T s) const {
     const Piece p = piece(s, false);
-    return 2.0 * p.q * s + p.l;
+    return T(2) * p.q * s + p.l;
   }
   // Eq. 18: bond damage on the envelope, 0 in the linear band, 1 past st and sc.
-  double alpha(double s) const { return 1.0 - secant(s); }
+  T alpha(T s) const { return T(1) - secant(s); }
 
   // docs/model.md §4 (corrected Eq. 23): w/c = integral of g/c from 0 to s along the envelope,
   // constant past st and sc (the bond's fracture work); 0 when `broken` (holds no energy).
-  double work_over_c(double s, bool broken = false) const {
-    const double x = std::min(std::max(s, sc), st);
+  T work_over_c(T s, bool broken = false) const {
+    const T x = std::min(std::max(s, sc), st);
     const bool t = x > s1t, c = x < s1c;
-    const double a3 = broken ? 0.0 : t ? D3 : c ? A3 : 0.0;
-    const double a2 = broken ? 0.0 : t ? Ep2 : c ? B2 : 0.5;  // linear band: s^2/2
-    const double a1 = broken ? 0.0 : t ? F : c ? C : 0.0;
-    const double a0 = broken ? 0.0 : t ? Kt : c ? Kc : 0.0;
+    const T a3 = broken ? T(0) : t ? D3 : c ? A3 : T(0);
+    const T a2 = broken ? T(0) : t ? Ep2 : c ? B2 : T(0.5);  // linear band: s^2/2
+    const T a1 = broken ? T(0) : t ? F : c ? C : T(0);
+    const T a0 = broken ? T(0) : t ? Kt : c ? Kc : T(0);
     return ((a3 * x + a2) * x + a1) * x + a0;
   }
 
   // Work dissipated by a bond loaded to s_h and unloaded along its secant to zero: the envelope
   // work less the recoverable triangle (docs/model.md §4); 0 in the linear band and when `broken`.
-  double dissipated_over_c(double sh, bool broken = false) const {
-    return work_over_c(sh, broken) - 0.5 * secant(sh, broken) * sh * sh;
+  T dissipated_over_c(T sh, bool broken = false) const {
+    return work_over_c(sh, broken) - T(0.5) * secant(sh, broken) * sh * sh;
   }
 };
+
+using RockEnvelope = BasicRockEnvelope<double>;
 
 // The literal reading of the paper: alpha from the current stretch; a bond past st or sc breaks,
 // and the solver then zeroes it for good.
-struct RockElasticLaw {
-  RockEnvelope env;
+template <class T>
+struct BasicRockElasticLaw {
+  using Real = T;
+  BasicRockEnvelope<T> env;
 
-  struct History {};
+  using History = NoHistory;
   static constexpr bool kHasHistory = false;
 
-  explicit RockElasticLaw(const MaterialSpec& m) : env(m) {}
+  explicit BasicRockElasticLaw(const MaterialSpec& m) : env(m) {}
 
-  double g_over_c(double s, History&) const { return env.g_over_c(s); }  // Eq. 19
-  double slope_over_c(double s, const History&) const { return env.slope_over_c(s); }
-  bool breaks(double s, const History&) const { return env.beyond(s); }
+  T g_over_c(T s, History&) const { return env.g_over_c(s); }  // Eq. 19
+  T slope_over_c(T s, const History&) const { return env.slope_over_c(s); }
+  bool breaks(T s, const History&) const { return env.beyond(s); }
   // A broken bond holds no energy (docs/model.md §4).
-  double work_over_c(double s, const History&) const {
-    return env.work_over_c(s, env.beyond(s));
-  }
-  double damage(double s, const History&) const { return env.alpha(s); }  // Eq. 18
+  T work_over_c(T s, const History&) const { return env.work_over_c(s, env.beyond(s)); }
+  T damage(T s, const History&) const { return env.alpha(s); }  // Eq. 18
 
   // LinearBand: in [s1c, s1t] Eq. 19 is g/c = (0 s + 1) s + 0 = s.
   bool fresh(const History&) const { return true; }
-  double band_lo() const { return env.s1c; }
-  double band_hi() const { return env.s1t; }
+  T band_lo() const { return env.s1c; }
+  T band_hi() const { return env.s1t; }
 };
-static_assert(BondLaw<RockElasticLaw>);
+using RockElasticLaw = BasicRockElasticLaw<double>;
+static_assert(BondLaw<RockElasticLaw> && BondLaw<BasicRockElasticLaw<float>>);
 
 // The two extremes an irreversible bond keeps, stored in one of the widths of HistoryPrecision.
 // Each store hands back an extreme no farther from zero than the true one, so the History never
 // overstates it: a bond that only reached s1 stays undamaged, one that only reached st does
-// not break. smax/smin decode, record folds the current stretch in.
-template <class T>
+// not break. smax/smin decode in the law's arithmetic R, record folds the current stretch in.
+template <class S>
 struct FloatExtremes {
   struct History {
-    T s_max = 0;  // largest tensile stretch seen, >= 0 (rounded inward)
-    T s_min = 0;  // most negative compressive stretch seen, <= 0 (rounded inward)
+    S s_max = 0;  // largest tensile stretch seen, >= 0 (rounded inward)
+    S s_min = 0;  // most negative compressive stretch seen, <= 0 (rounded inward)
   };
-  explicit FloatExtremes(const RockEnvelope&) {}
-  // A T no farther from zero than x and within one ulp of it. For float, shrinking by 2^-24
-  // first makes round-to-nearest land inside, since half a float ulp is <= 2^-24 |x|.
-  static T inward(double x) {
-    if constexpr (sizeof(T) == sizeof(double))
-      return x;
+  template <class E>
+  explicit FloatExtremes(const E&) {}
+  // An S no farther from zero than x and within one ulp of it: x itself where S holds every
+  // R. For a double into a float, shrinking by 2^-24 first makes round-to-nearest land inside,
+  // since half a float ulp is <= 2^-24 |x|.
+  template <class R>
+  static S inward(R x) {
+    if constexpr (sizeof(S) >= sizeof(R))
+      return S(x);
     else
-      return T(x * (1.0 - 0x1p-24));
+      return S(x * (1.0 - 0x1p-24));
   }
-  double smax(const History& h) const { return double(h.s_max); }
-  double smin(const History& h) const { return double(h.s_min); }
-  void record(History& h, double s) const {
+  // In float arithmetic (fp32) with double storage every stored extreme came from a float.
+  template <class R = double>
+  R smax(const History& h) const {
+    return R(h.s_max);
+  }
+  template <class R = double>
+  R smin(const History& h) const {
+    return R(h.s_min);
+  }
+  template <class R>
+  void record(History& h, R s) const {
     h.s_max = std::max(h.s_max, inward(s));  // kept when s is not past it: no drift
     h.s_min = std::min(h.s_min, inward(s));
   }
@@ -171,12 +201,14 @@ struct Q16Extremes {
     const double eps = std::max(0x1p-20, 1e-15 * kTop * std::abs(s2 / (s2 - s1)));
     return kTop / (s2 - s1) * (1.0 - eps);
   }
-  explicit Q16Extremes(const RockEnvelope& e)
+  // The codes step through the envelope of the law's arithmetic (its band ends are the law's).
+  template <class T>
+  explicit Q16Extremes(const BasicRockEnvelope<T>& e)
       : s1t(e.s1t),
-        dt((e.st - e.s1t) / kTop),
+        dt((double(e.st) - e.s1t) / kTop),
         inv_dt(shrunk_inverse(e.s1t, e.st)),
         s1c(e.s1c),
-        dc((e.sc - e.s1c) / kTop),
+        dc((double(e.sc) - e.s1c) / kTop),
         inv_dc(shrunk_inverse(e.s1c, e.sc)) {}
   // Code 0 for both signs: never past the linear band.
   static bool fresh(const History& h) { return h.codes == 0; }
@@ -189,11 +221,20 @@ struct Q16Extremes {
   static std::uint32_t encode(double s, double s1, double inv_d) {
     return std::uint32_t(std::int32_t(std::min(std::max((s - s1) * inv_d, 0.0), kTop + 1)));
   }
-  double smax(const History& h) const { return decode(double(tensile(h)), s1t, dt); }
-  double smin(const History& h) const { return decode(double(compressive(h)), s1c, dc); }
-  void record(History& h, double s) const {
-    const std::uint32_t t = std::max(tensile(h), encode(s, s1t, inv_dt));
-    const std::uint32_t c = std::max(compressive(h), encode(s, s1c, inv_dc));
+  // Decoded in doubles, then rounded to the law's R: rounding is monotone, so a decoded
+  // extreme at or below a float stretch stays at or below it.
+  template <class R = double>
+  R smax(const History& h) const {
+    return R(decode(double(tensile(h)), s1t, dt));
+  }
+  template <class R = double>
+  R smin(const History& h) const {
+    return R(decode(double(compressive(h)), s1c, dc));
+  }
+  template <class R>
+  void record(History& h, R s) const {
+    const std::uint32_t t = std::max(tensile(h), encode(double(s), s1t, inv_dt));
+    const std::uint32_t c = std::max(compressive(h), encode(double(s), s1c, inv_dc));
     h.codes = t | c << 16;
   }
 };
@@ -206,9 +247,10 @@ using ExtremeStore = std::conditional_t<
 // The default (docs/model.md §3.2 "irreversible"): each sign keeps its own extreme stretch; inside
 // its envelope a bond unloads and reloads along the secant through that extreme, so damage never
 // heals, and tensile damage does not soften compression nor the reverse.
-template <HistoryPrecision P = kDefaultHistoryPrecision>
+template <HistoryPrecision P = kDefaultHistoryPrecision, class T = double>
 struct RockIrreversibleLaw {
-  RockEnvelope env;
+  using Real = T;
+  BasicRockEnvelope<T> env;
   ExtremeStore<P> store;
 
   using History = typename ExtremeStore<P>::History;
@@ -218,59 +260,61 @@ struct RockIrreversibleLaw {
 
   // The stored extremes, and the extremes including the current stretch, which is exact where
   // the storage rounds it.
-  double s_max(const History& h) const { return store.smax(h); }
-  double s_min(const History& h) const { return store.smin(h); }
-  double s_max_of(double s, const History& h) const { return std::max(store.smax(h), s); }
-  double s_min_of(double s, const History& h) const { return std::min(store.smin(h), s); }
+  T s_max(const History& h) const { return store.template smax<T>(h); }
+  T s_min(const History& h) const { return store.template smin<T>(h); }
+  T s_max_of(T s, const History& h) const { return std::max(s_max(h), s); }
+  T s_min_of(T s, const History& h) const { return std::min(s_min(h), s); }
   // Ever past st or sc: carries nothing in either sign.
-  bool broken(double smax, double smin) const { return (smax > env.st) | (smin < env.sc); }
+  bool broken(T smax, T smin) const { return (smax > env.st) | (smin < env.sc); }
 
   // Eq. 16 with alpha frozen at the extreme of the current sign: g/c = s (1 - alpha(s_h)).
-  double g_over_c(double s, History& h) const {
-    const double smax = s_max_of(s, h), smin = s_min_of(s, h);
+  T g_over_c(T s, History& h) const {
+    const T smax = s_max_of(s, h), smin = s_min_of(s, h);
     store.record(h, s);
-    const double sh = s >= 0.0 ? smax : smin;
+    const T sh = s >= T(0) ? smax : smin;
     return s * env.secant(sh, broken(smax, smin));
   }
   // At or past the extreme of its sign a bond loads along the envelope; inside, along the
   // secant through that extreme.
-  double slope_over_c(double s, const History& h) const {
-    const double smax = s_max_of(s, h), smin = s_min_of(s, h);
+  T slope_over_c(T s, const History& h) const {
+    const T smax = s_max_of(s, h), smin = s_min_of(s, h);
     const bool gone = broken(smax, smin);
-    const bool loading = s >= 0.0 ? s >= s_max(h) : s <= s_min(h);
-    const double sh = s >= 0.0 ? smax : smin;
-    return gone ? 0.0 : loading ? env.slope_over_c(s) : env.secant(sh);
+    const bool loading = s >= T(0) ? s >= s_max(h) : s <= s_min(h);
+    const T sh = s >= T(0) ? smax : smin;
+    return gone ? T(0) : loading ? env.slope_over_c(s) : env.secant(sh);
   }
-  bool breaks(double s, const History& h) const {
-    return broken(s_max_of(s, h), s_min_of(s, h));
-  }
+  bool breaks(T s, const History& h) const { return broken(s_max_of(s, h), s_min_of(s, h)); }
   // Work done on the bond: what both signs dissipated plus what the current secant stores,
   // 1/2 s^2 (1 - alpha(s_h)). With one sign loaded this is docs/model.md §4's
   // w(s_h) - 1/2 g(s_h) s_h (1 - (s/s_h)^2); summing both signs keeps it continuous at s = 0.
   // A broken bond holds none (docs/model.md §4).
-  double work_over_c(double s, const History& h) const {
-    const double smax = s_max_of(s, h), smin = s_min_of(s, h);
+  T work_over_c(T s, const History& h) const {
+    const T smax = s_max_of(s, h), smin = s_min_of(s, h);
     const bool gone = broken(smax, smin);
-    const double sh = s >= 0.0 ? smax : smin;
+    const T sh = s >= T(0) ? smax : smin;
     return env.dissipated_over_c(smax, gone) + env.dissipated_over_c(smin, gone) +
-           0.5 * env.secant(sh, gone) * s * s;
+           T(0.5) * env.secant(sh, gone) * s * s;
   }
   // The larger of the two alphas (Eq. 18); 1 once broken.
-  double damage(double s, const History& h) const {
+  T damage(T s, const History& h) const {
     return std::max(env.alpha(s_max_of(s, h)), env.alpha(s_min_of(s, h)));
   }
 
   // LinearBand, with the 16-bit store: a fresh history (code 0, which decodes as 0) and s in
-  // [s1c, s1t] give s_h = s in the band, so g/c = s (1 - 0), and encode s as code 0 again.
+  // [s1c, s1t] give s_h = s in the band, so g/c = s (1 - 0), and encode s as code 0 again
+  // (the codes step from the band ends of this arithmetic's envelope).
   // The float stores keep the exact extreme even in the band, so their history changes there.
   bool fresh(const History& h) const requires(P == HistoryPrecision::Q16) { return store.fresh(h); }
-  double band_lo() const requires(P == HistoryPrecision::Q16) { return env.s1c; }
-  double band_hi() const requires(P == HistoryPrecision::Q16) { return env.s1t; }
+  T band_lo() const requires(P == HistoryPrecision::Q16) { return env.s1c; }
+  T band_hi() const requires(P == HistoryPrecision::Q16) { return env.s1t; }
 };
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Q16>>);
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp32>>);
 static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Fp64>>);
+static_assert(BondLaw<RockIrreversibleLaw<HistoryPrecision::Q16, float>>);
 static_assert(LinearBand<RockElasticLaw> && LinearBand<RockIrreversibleLaw<HistoryPrecision::Q16>>);
+static_assert(LinearBand<BasicRockElasticLaw<float>> &&
+              LinearBand<RockIrreversibleLaw<HistoryPrecision::Q16, float>>);
 static_assert(sizeof(RockIrreversibleLaw<HistoryPrecision::Q16>::History) == 4);
 static_assert(sizeof(RockIrreversibleLaw<HistoryPrecision::Fp32>::History) == 8);
 

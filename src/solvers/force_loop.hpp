@@ -5,12 +5,18 @@
 // are contiguous, entry constants are scalars and the inner loop vectorises. Mesh: points in
 // parallel, each walking its CSR bonds. Each point sums its own bonds in a fixed order (full
 // family list, no scatter), so the result does not depend on the number of threads.
+// The bond arithmetic runs in the law's Real T (solver.precision, docs/precision.md): with a
+// float law the displacements come in as float copies and every bond's stretch, law and force
+// are float; the uniform grid sums a point's bonds of a step in float too (then stores the
+// double fields), the mesh in double.
 #pragma once
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "core/body.hpp"
@@ -22,9 +28,9 @@ namespace pdp {
 
 // Stretch without cancellation (docs/choices.md §7.2): (|xi+eta| - |xi|)/|xi| (Eq. 4) rewritten as
 // (2 xi.eta + eta.eta) / (|xi| (|xi+eta| + |xi|)).
-inline double bond_stretch(double xix, double xiy, double len, double etax, double etay,
-                           double r) {
-  return (2.0 * (xix * etax + xiy * etay) + etax * etax + etay * etay) / (len * (r + len));
+template <class T>
+inline T bond_stretch(T xix, T xiy, T len, T etax, T etay, T r) {
+  return (T(2) * (xix * etax + xiy * etay) + etax * etax + etay * etay) / (len * (r + len));
 }
 
 // The bond's history entry, or a shared empty one for laws that keep none.
@@ -38,51 +44,51 @@ inline typename Law::History& history_at(typename Law::History* h, std::int64_t 
 }
 
 // One directed bond i -> j of coefficient coef (0 = broken): stretch, law, and the force
-// density c g cf e/|e| added to (fx, fy), cf = 0 if the law breaks the bond now. Returns
+// density c g cf e/|e| (in T) added to the sums (fx, fy) of type A, cf = 0 if the law breaks
+// the bond now. Returns
 // whether the bond is broken after this evaluation (the caller records it for good).
 // Commit = false is the trial evaluation of the quasi-static solver: the same force, with the
 // history left as it is (a copy of the history takes the update), so the iterates of an
 // increment cannot damage or break bonds; the caller then records no breakage either.
-template <bool Commit = true, BondLaw Law>
-inline bool bond_force(const Law& law, double c, double xix, double xiy, double len, double etax,
-                       double etay, double coef, typename Law::History& hist, double& fx,
-                       double& fy) {
-  const double ex = xix + etax, ey = xiy + etay;
-  const double rr = std::sqrt(ex * ex + ey * ey);
-  const double s = bond_stretch(xix, xiy, len, etax, etay, rr);
+template <bool Commit = true, BondLaw Law, class T = typename Law::Real, class A = double>
+inline bool bond_force(const Law& law, T c, T xix, T xiy, T len, T etax, T etay, T coef,
+                       typename Law::History& hist, A& fx, A& fy) {
+  const T ex = xix + etax, ey = xiy + etay;
+  const T rr = std::sqrt(ex * ex + ey * ey);
+  const T s = bond_stretch(xix, xiy, len, etax, etay, rr);
   typename Law::History trial_hist;
   if constexpr (!Commit) trial_hist = hist;
   typename Law::History& h = Commit ? hist : trial_hist;
-  const double g = law.g_over_c(s, h);
+  const T g = law.g_over_c(s, h);
   const bool broken = law.breaks(s, h);
-  const double cf = broken ? 0.0 : coef;
-  const double scale = c * g * cf / rr;
-  fx += scale * ex;
-  fy += scale * ey;
+  const T cf = broken ? T(0) : coef;
+  const T scale = c * g * cf / rr;
+  fx += A(scale * ex);
+  fy += A(scale * ey);
   return broken;
 }
 
 // Bonds of entry k for at most 64 cells of a row, columns [lo, hi): bit q - lo of `bits`
-// marks column q broken. Stored: the intact coefficients are ec[q] (an edge run),
+// marks column q broken; fx, fy are the row's sums, by column. Stored: the intact coefficients are ec[q] (an edge run),
 // else the entry's constant ck. Returns the bits of the bonds broken after this evaluation.
 // Flattened: every law function is inlined here whatever the translation unit's inlining
 // budget (force_model.cpp instantiates every law; once g++'s unit-growth limit was reached it
 // called RockEnvelope::secant out of line, and the loop of the default law ran unvectorised).
-template <bool Commit, bool Stored, BondLaw Law>
+template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A = double>
 [[gnu::flatten]] inline std::uint64_t word_forces(
-    const Law& law, double c, double xix, double xiy, double len, double ck, const double* ec,
-    std::uint64_t bits, std::int64_t lo, std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
-    const double* ux, const double* uy, typename Law::History* h, double* fx, double* fy) {
+    const Law& law, T c, T xix, T xiy, T len, T ck, const T* ec, std::uint64_t bits,
+    std::int64_t lo, std::int64_t hi, std::int64_t row0, std::ptrdiff_t off, const T* ux,
+    const T* uy, typename Law::History* h, A* fx, A* fy) {
   std::uint64_t now = 0;
   typename Law::History none{};
 #pragma omp simd reduction(| : now)
   for (std::int64_t q = lo; q < hi; ++q) {
     const std::int64_t i = row0 + q;
-    const double intact = Stored ? ec[q] : ck;
-    const double cf = ((bits >> (q - lo)) & 1) ? 0.0 : intact;
+    const T intact = Stored ? ec[q] : ck;
+    const T cf = ((bits >> (q - lo)) & 1) ? T(0) : intact;
     const bool br =
         bond_force<Commit>(law, c, xix, xiy, len, ux[i + off] - ux[i], uy[i + off] - uy[i], cf,
-                           history_at<Law>(h, i, none), fx[i], fy[i]);
+                           history_at<Law>(h, i, none), fx[q], fy[q]);
     now |= std::uint64_t(br) << (q - lo);
   }
   return now;
@@ -105,29 +111,29 @@ template <LinearBand Law>
 // Bonds whose stretch leaves the band add nothing here; their bits are returned, for the law.
 // Broken bonds add nothing and, unlike in word_forces, do not record their stretch: a broken
 // bond's history is never read again (the chunk skip below relies on the same).
-template <bool Stored, LinearBand Law>
-[[gnu::flatten]] inline std::uint64_t band_forces(const Law& law, double c, double xix, double xiy,
-                                                  double len, double ck, const double* ec,
-                                                  std::uint64_t bits, std::int64_t lo,
-                                                  std::int64_t hi, std::int64_t row0,
-                                                  std::ptrdiff_t off, const double* ux,
-                                                  const double* uy, double* fx, double* fy) {
-  const double s_lo = law.band_lo(), s_hi = law.band_hi();
+template <bool Stored, LinearBand Law, class T = typename Law::Real, class A = double>
+[[gnu::flatten]] inline std::uint64_t band_forces(const Law& law, T c, T xix, T xiy, T len, T ck,
+                                                  const T* ec, std::uint64_t bits,
+                                                  std::int64_t lo, std::int64_t hi,
+                                                  std::int64_t row0, std::ptrdiff_t off,
+                                                  const T* ux, const T* uy, A* fx,
+                                                  A* fy) {
+  const T s_lo = law.band_lo(), s_hi = law.band_hi();
   std::uint64_t out = 0;
 #pragma omp simd reduction(| : out)
   for (std::int64_t q = lo; q < hi; ++q) {
     const std::int64_t i = row0 + q;
-    const double intact = Stored ? ec[q] : ck;  // loaded unconditionally, so a select below
-    const double etax = ux[i + off] - ux[i], etay = uy[i + off] - uy[i];
-    const double ex = xix + etax, ey = xiy + etay;
-    const double rr = std::sqrt(ex * ex + ey * ey);
-    const double s = bond_stretch(xix, xiy, len, etax, etay, rr);
+    const T intact = Stored ? ec[q] : ck;  // loaded unconditionally, so a select below
+    const T etax = ux[i + off] - ux[i], etay = uy[i + off] - uy[i];
+    const T ex = xix + etax, ey = xiy + etay;
+    const T rr = std::sqrt(ex * ex + ey * ey);
+    const T s = bond_stretch(xix, xiy, len, etax, etay, rr);
     const bool inside = (s >= s_lo) & (s <= s_hi);  // false for NaN: the law sees it
     // Bits tested as integers throughout: g++ 12 does not vectorise a bool made of a bit.
-    const double cf = ((bits >> (q - lo)) & 1) | !inside ? 0.0 : intact;
-    const double scale = c * s * cf / rr;  // bond_force's c * g * cf / rr with g = s
-    fx[i] += scale * ex;
-    fy[i] += scale * ey;
+    const T cf = ((bits >> (q - lo)) & 1) | !inside ? T(0) : intact;
+    const T scale = c * s * cf / rr;  // bond_force's c * g * cf / rr with g = s
+    fx[q] += A(scale * ex);
+    fy[q] += A(scale * ey);
     out |= std::uint64_t(!inside) << (q - lo);
   }
   return out & ~bits;
@@ -148,13 +154,12 @@ struct FreshChunks {
 // then the law for the bonds that left the band (the others marked broken for that pass,
 // adding +0, their fresh histories left as they are: bitwise word_forces' result). `known`
 // (if not null) holds the chunk's FreshChunks bit `kbit`, updated when committing.
-template <bool Commit, bool Stored, BondLaw Law>
-inline std::uint64_t chunk_forces(const Law& law, double c, double xix, double xiy, double len,
-                                  double ck, const double* ec, std::uint64_t bits, std::int64_t lo,
-                                  std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
-                                  const double* ux, const double* uy, typename Law::History* h,
-                                  double* fx, double* fy, std::uint64_t* known,
-                                  std::uint64_t kbit) {
+template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A = double>
+inline std::uint64_t chunk_forces(const Law& law, T c, T xix, T xiy, T len, T ck, const T* ec,
+                                  std::uint64_t bits, std::int64_t lo, std::int64_t hi,
+                                  std::int64_t row0, std::ptrdiff_t off, const T* ux, const T* uy,
+                                  typename Law::History* h, A* fx, A* fy,
+                                  std::uint64_t* known, std::uint64_t kbit) {
   if constexpr (LinearBand<Law>) {
     bool fresh = true;
     if constexpr (Law::kHasHistory)
@@ -182,19 +187,22 @@ inline std::uint64_t chunk_forces(const Law& law, double c, double xix, double x
 // Chunks whose bonds are all broken add nothing (their force terms are +-0) and are
 // skipped, so a broken-up region costs little; their history is not updated, and it is never
 // read again (a broken bond reports damage 1 and no energy).
-template <bool Commit, BondLaw Law>
+template <bool Commit, BondLaw Law, class T = typename Law::Real>
 std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
-                            Fields& f, FreshChunks* known) {
+                            const T* ux, const T* uy, Fields& f, FreshChunks* known) {
   const Lattice& L = body.lattice;
   const Stencil& st = body.stencil;
   GridBonds& gb = body.grid;
   const std::int64_t n = body.n();
   const int K = st.size();
-  const double c = body.c;
-  const double* ux = f.ux.data();
-  const double* uy = f.uy.data();
+  const T c = T(body.c);
   double* fx = f.fx.data();
   double* fy = f.fy.data();
+  // A float sweep sums each point's bonds of the row in floats (docs/precision.md: a fifth
+  // faster than summing them in doubles), then writes the double fields; a double sweep sums
+  // into the fields directly.
+  using Sum = T;
+  constexpr bool kRowSums = !std::is_same_v<Sum, double>;
   std::vector<std::int64_t> row_breaks(L.ny, 0);
   const std::int64_t chunks = (L.nx - 2 * L.pad + 63) / 64, kwords = (chunks + 63) / 64;
   if (!LinearBand<Law> || !Law::kHasHistory) known = nullptr;
@@ -208,17 +216,29 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
   {
     // A row holding edge cells runs as one stored run: its coefficients gathered into a buffer
     // (in cache) rather than one short loop per run, each with its scalar remainder.
-    std::vector<double> row_coef(std::size_t(L.nx), 0.0);
+    std::vector<T> row_coef(std::size_t(L.nx), T(0));
+    std::vector<Sum> row_fx(kRowSums ? std::size_t(L.nx) : 0), row_fy(row_fx.size());
 #pragma omp for schedule(static)
     for (int r = L.pad; r < L.ny - L.pad; ++r) {
       const std::int64_t row0 = std::int64_t(r) * L.nx;
       for (std::int64_t i = row0 + L.pad; i < row0 + L.nx - L.pad; ++i) fx[i] = fy[i] = 0.0;
+      std::fill(row_fx.begin(), row_fx.end(), Sum(0));
+      std::fill(row_fy.begin(), row_fy.end(), Sum(0));
+      Sum *rfx, *rfy;  // the row's sums by column
+      if constexpr (kRowSums) {
+        rfx = row_fx.data();
+        rfy = row_fy.data();
+      } else {
+        rfx = fx + row0;
+        rfy = fy + row0;
+      }
       std::int64_t breaks = 0;
       const std::int64_t u0 = gb.run_offsets[r], u1 = gb.run_offsets[r + 1];
       const bool mixed = u1 - u0 > 1 || (u1 > u0 && gb.runs[u0].first >= 0);
       for (int k = 0; k < K; ++k) {
         const std::ptrdiff_t off = body.offset[k];
-        const double xix = st.xi_x[k], xiy = st.xi_y[k], len = st.len[k], ck = gb.entry_coef[k];
+        const T xix = T(st.xi_x[k]), xiy = T(st.xi_y[k]), len = T(st.len[k]);
+        const T ck = T(gb.entry_coef[k]);
         std::uint64_t* words = gb.words(k, r);
         std::uint64_t* kw = known ? known->bits.data() + (k * L.ny + r) * kwords : nullptr;
         typename Law::History* h = Law::kHasHistory ? hist.data() + k * n : nullptr;
@@ -232,7 +252,7 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
               std::copy(ec, ec + (run.end - run.begin), row_coef.begin() + run.begin);
             }
           }
-        const double* ec = mixed ? row_coef.data() : nullptr;  // coefficients by column
+        const T* ec = mixed ? row_coef.data() : nullptr;  // coefficients by column
         {
           // Chunks of 64 columns from the row's start (only the last one shorter, so the
           // vectorised loop has one remainder per row), their bits funnel-shifted from the two
@@ -252,9 +272,9 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
             const std::uint64_t kbit = std::uint64_t(1) << (chunk & 63);
             const std::uint64_t now =
                 ec ? chunk_forces<Commit, true>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
-                                                off, ux, uy, h, fx, fy, known_word, kbit)
+                                                off, ux, uy, h, rfx, rfy, known_word, kbit)
                    : chunk_forces<Commit, false>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
-                                                 off, ux, uy, h, fx, fy, known_word, kbit);
+                                                 off, ux, uy, h, rfx, rfy, known_word, kbit);
             breaks += std::popcount(now & ~bits);
             if constexpr (Commit) {
               words[w] |= now << shift;
@@ -263,6 +283,11 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
           }
         }
       }
+      if constexpr (kRowSums)
+        for (std::int64_t q = L.pad; q < L.nx - L.pad; ++q) {
+          fx[row0 + q] = double(rfx[q]);
+          fy[row0 + q] = double(rfy[q]);
+        }
       row_breaks[r] = breaks;
     }
   }
@@ -271,14 +296,12 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
   return total;
 }
 
-template <bool Commit, BondLaw Law>
+template <bool Commit, BondLaw Law, class T = typename Law::Real>
 std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
-                        Fields& f) {
+                        const T* ux, const T* uy, Fields& f) {
   const CsrBonds& s = *body.csr;
   const std::int64_t n = body.n();
-  const double c = body.c;
-  const double* ux = f.ux.data();
-  const double* uy = f.uy.data();
+  const T c = T(body.c);
   double* coef = body.coef.data();
   typename Law::History* h = Law::kHasHistory ? hist.data() : nullptr;
   std::int64_t total = 0;
@@ -290,8 +313,9 @@ std::int64_t csr_forces(Body& body, const Law& law, HistoryArray<typename Law::H
     for (std::int64_t b = s.offsets[i]; b < s.offsets[i + 1]; ++b) {
       const std::int64_t j = s.j[b];
       const double c0 = coef[b];
-      const bool br = bond_force<Commit>(law, c, s.xi_x[b], s.xi_y[b], s.len[b], ux[j] - ux[i],
-                                         uy[j] - uy[i], c0, history_at<Law>(h, b, none), fx, fy);
+      const bool br =
+          bond_force<Commit>(law, c, T(s.xi_x[b]), T(s.xi_y[b]), T(s.len[b]), T(ux[j] - ux[i]),
+                             T(uy[j] - uy[i]), T(c0), history_at<Law>(h, b, none), fx, fy);
       if constexpr (Commit)
         if (br) coef[b] = 0.0;  // broken for good
       total += (br && c0 != 0.0) ? 1 : 0;
@@ -378,11 +402,18 @@ void tangent_stiffness(const Body& body, const Law& law,
 // that broke now. Trial (Commit = false): the forces of the same state with history and
 // coefficients read only; returns the bonds that committing this state would break.
 // `known`: the FreshChunks kept with this history (sized here), or null.
+// ux, uy: the displacements in the law's Real (f.ux, f.uy themselves for a double law).
+template <bool Commit = true, BondLaw Law, class T = typename Law::Real>
+std::int64_t internal_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
+                             const T* ux, const T* uy, Fields& f, FreshChunks* known = nullptr) {
+  return body.is_mesh() ? csr_forces<Commit>(body, law, hist, ux, uy, f)
+                        : stencil_forces<Commit>(body, law, hist, ux, uy, f, known);
+}
 template <bool Commit = true, BondLaw Law>
+  requires std::same_as<typename Law::Real, double>
 std::int64_t internal_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
                              Fields& f, FreshChunks* known = nullptr) {
-  return body.is_mesh() ? csr_forces<Commit>(body, law, hist, f)
-                        : stencil_forces<Commit>(body, law, hist, f, known);
+  return internal_forces<Commit>(body, law, hist, f.ux.data(), f.uy.data(), f, known);
 }
 
 }  // namespace pdp

@@ -32,7 +32,9 @@ class ForceModel {
   virtual void read_history(std::istream& in) = 0;
 };
 
-// Builds the force model of the case's material (throws CaseError for invalid parameters).
-std::unique_ptr<ForceModel> make_force_model(const MaterialSpec& material, Body& body);
+// Builds the force model of the case's material (throws CaseError for invalid parameters),
+// its force sweep in `precision` (solver.precision, docs/precision.md).
+std::unique_ptr<ForceModel> make_force_model(const MaterialSpec& material, Body& body,
+                                             Precision precision = Precision::Fp64);
 
 }  // namespace pdp

@@ -42,7 +42,7 @@ Simulation::Simulation(Case kase, Body body)
       body_(std::move(body)),
       fields_(body_.n()),
       load_(make_load(body_, case_.loading)),
-      forces_(make_force_model(case_.material, body_)) {
+      forces_(make_force_model(case_.material, body_, case_.solver.precision)) {
   stable_dt_ = ExplicitIntegrator::stable_dt(body_, case_.material.density);
   if (case_.solver.kind == SolverKind::Explicit) {
     if (case_.solver.dt > stable_dt_) {

@@ -89,14 +89,25 @@ namespace {
 template <class Law>
 struct WithoutBand {
   Law law;
+  using Real = typename Law::Real;
   using History = typename Law::History;
   static constexpr bool kHasHistory = Law::kHasHistory;
-  double g_over_c(double s, History& h) const { return law.g_over_c(s, h); }
-  double slope_over_c(double s, const History& h) const { return law.slope_over_c(s, h); }
-  bool breaks(double s, const History& h) const { return law.breaks(s, h); }
-  double work_over_c(double s, const History& h) const { return law.work_over_c(s, h); }
-  double damage(double s, const History& h) const { return law.damage(s, h); }
+  Real g_over_c(Real s, History& h) const { return law.g_over_c(s, h); }
+  Real slope_over_c(Real s, const History& h) const { return law.slope_over_c(s, h); }
+  bool breaks(Real s, const History& h) const { return law.breaks(s, h); }
+  Real work_over_c(Real s, const History& h) const { return law.work_over_c(s, h); }
+  Real damage(Real s, const History& h) const { return law.damage(s, h); }
 };
+
+// internal_forces on the displacements of f in the law's arithmetic (float copies for a float
+// law, as the fp32 force model makes them).
+template <bool Commit = true, class Law>
+std::int64_t sweep(Body& b, const Law& law, HistoryArray<typename Law::History>& hist, Fields& f,
+                   FreshChunks* known = nullptr) {
+  using T = typename Law::Real;
+  const std::vector<T> ux(f.ux.begin(), f.ux.end()), uy(f.uy.begin(), f.uy.end());
+  return internal_forces<Commit>(b, law, hist, ux.data(), uy.data(), f, known);
+}
 
 // Steps of a growing non-uniform deformation, committed and trial, through the law and through
 // the same law without its band: bonds enter and leave the band, are damaged and break.
@@ -119,12 +130,12 @@ void expect_band_path_is_the_law(const Law& law, const Case& c) {
         f[k].ux[i] = a * std::sin(300 * x + 50 * y) + 1e-4 * step * x;
         f[k].uy[i] = a * std::cos(200 * y) - 3e-4 * step * y;
       }
-    const std::int64_t trial = internal_forces<false>(b[0], law, hist[0], f[0], &known);
-    EXPECT_EQ(trial, internal_forces<false>(b[1], plain, hist[1], f[1]));
+    const std::int64_t trial = sweep<false>(b[0], law, hist[0], f[0], &known);
+    EXPECT_EQ(trial, sweep<false>(b[1], plain, hist[1], f[1]));
     EXPECT_EQ(f[0].fx, f[1].fx);
-    const std::int64_t now = internal_forces(b[0], law, hist[0], f[0], &known);
+    const std::int64_t now = sweep(b[0], law, hist[0], f[0], &known);
     EXPECT_EQ(now, trial);
-    EXPECT_EQ(now, internal_forces(b[1], plain, hist[1], f[1]));
+    EXPECT_EQ(now, sweep(b[1], plain, hist[1], f[1]));
     broken += now;
     EXPECT_EQ(f[0].fx, f[1].fx) << "step " << step;  // bitwise
     EXPECT_EQ(f[0].fy, f[1].fy) << "step " << step;
@@ -156,6 +167,15 @@ TEST(ForceLoop, LinearBandPathIsBitwiseTheLaw) {
   expect_band_path_is_the_law(RockIrreversibleLaw<HistoryPrecision::Q16>(c.material), c);
   c.material.history = History::Elastic;
   expect_band_path_is_the_law(RockElasticLaw(c.material), c);
+}
+
+// The same contract within float arithmetic (solver.precision = "fp32").
+TEST(ForceLoop, LinearBandPathIsBitwiseTheLawInFloat) {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  expect_band_path_is_the_law(RockIrreversibleLaw<HistoryPrecision::Q16, float>(c.material), c);
+  c.material.history = History::Elastic;
+  expect_band_path_is_the_law(BasicRockElasticLaw<float>(c.material), c);
 }
 
 }  // namespace pdp
