@@ -50,6 +50,12 @@ TEST(CaseFile, WrongTypeAndBadChoice) {
   expect_has(error_of("[material]\nE = \"13 GPa\"\n"), "material.E: must be a number");
   expect_has(error_of("[material]\nmodel = \"rock\"\ngamma_t = 1.2\n"), "material.gamma_t");
   expect_has(error_of("[[flaw]]\nkind = \"straight\"\n"), "flaw[0].length: is required");
+  expect_has(error_of("[solver]\nprecision = \"fp16\"\n"),
+             "bad.toml: solver.precision: must be one of \"fp64\", \"fp32\", got \"fp16\"");
+  expect_has(error_of("[solver]\nkind = \"quasistatic\"\nprecision = \"fp32\"\n"
+                      "[loading]\nend = -1e-4\n"),
+             "bad.toml: solver.precision: \"fp32\" is for solver.kind = \"adr\" and "
+             "\"explicit\"");
 }
 
 TEST(CaseFile, SyntaxErrorGivesLineAndColumn) {

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <omp.h>
 
+#include "core/kind_names.hpp"
 #include "io/case_toml.hpp"
 #include "materials/rock.hpp"
 #include "model/build_body.hpp"
@@ -62,8 +64,11 @@ TEST(ForceLoop, InternalForcesSumToZero) {
   EXPECT_LT(std::abs(sy) / scale, 1e-13);
 }
 
-TEST(ForceLoop, SameResultWithOneAndTwoThreads) {
-  const Case c = small_plate();
+class EachPrecision : public ::testing::TestWithParam<Precision> {};
+
+TEST_P(EachPrecision, SameResultWithOneAndTwoThreads) {
+  Case c = small_plate();
+  c.solver.precision = GetParam();
   std::vector<double> ux[2], uy[2];
   std::int64_t broken[2];
   const int saved = omp_get_max_threads();
@@ -81,6 +86,105 @@ TEST(ForceLoop, SameResultWithOneAndTwoThreads) {
   EXPECT_EQ(broken[0], broken[1]);
   EXPECT_EQ(ux[0], ux[1]);  // bitwise: per-point sums in a fixed order, row-ordered reductions
   EXPECT_EQ(uy[0], uy[1]);
+}
+
+// The rock law (irreversible, 16-bit history: band path and law), through breakage.
+TEST_P(EachPrecision, RockLawSameResultWithOneAndTwoThreads) {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  c.material.ft = 2e6;
+  c.material.fc = 20e6;
+  c.loading.rate = -4e-7;
+  c.solver.precision = GetParam();
+  std::vector<double> ux[2];
+  std::int64_t broken[2];
+  const int saved = omp_get_max_threads();
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    Simulation sim(c, body_of(c));
+    StepRecord last;
+    for (int s = 0; s < c.solver.steps; ++s) last = sim.advance();
+    ux[t] = sim.fields().ux;
+    broken[t] = last.broken;
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(broken[0], 0);
+  EXPECT_EQ(broken[0], broken[1]);
+  EXPECT_EQ(ux[0], ux[1]);
+}
+
+// An fp32 run stopped at a checkpoint and resumed ends bitwise as the run that went through:
+// the float copies of the displacements are made afresh from ux at every evaluation, so the
+// checkpoint (whose case hash holds solver.precision) needs nothing more.
+TEST_P(EachPrecision, CheckpointResumeIsBitwise) {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  c.material.ft = 2e6;
+  c.material.fc = 20e6;
+  c.loading.rate = -4e-7;
+  c.solver.precision = GetParam();
+  Simulation whole(c, body_of(c));
+  for (int s = 0; s < c.solver.steps; ++s) whole.advance();
+  std::stringstream saved;
+  {
+    Simulation first(c, body_of(c));
+    for (int s = 0; s < c.solver.steps / 2; ++s) first.advance();
+    first.write_checkpoint(saved);
+  }
+  Simulation resumed(c, body_of(c));
+  resumed.read_checkpoint(saved);
+  StepRecord last;
+  for (int s = c.solver.steps / 2; s < c.solver.steps; ++s) last = resumed.advance();
+  EXPECT_GT(last.broken, 0);
+  EXPECT_EQ(whole.fields().ux, resumed.fields().ux);
+  EXPECT_EQ(whole.fields().fy, resumed.fields().fy);
+}
+
+INSTANTIATE_TEST_SUITE_P(Precisions, EachPrecision,
+                         ::testing::Values(Precision::Fp64, Precision::Fp32),
+                         [](const auto& info) { return name_of(info.param); });
+
+// fp32 forces of a deformed body (bonds breaking) against fp64's: each point's force within a
+// few float roundings of its bonds' forces. A bond's two directions difference the same two
+// floats, so their forces are exactly opposite; the float sums of the points round apart.
+TEST(ForceLoop, Fp32ForcesAreFp64sToFloatRounding) {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  c.material.ft = 2e6;
+  c.material.fc = 20e6;
+  Body b[2] = {body_of(c), body_of(c)};
+  Fields f[2] = {Fields(b[0].n()), Fields(b[0].n())};
+  for (int p = 0; p < 2; ++p)
+    for (std::int64_t i = 0; i < b[p].n(); ++i) {
+      if (!b[p].present(i)) continue;
+      f[p].ux[i] = 2e-6 * std::sin(300 * b[p].x[i] + 50 * b[p].y[i]) + 1.2e-3 * b[p].x[i];
+      f[p].uy[i] = 3e-6 * std::cos(200 * b[p].y[i]) - 1.5e-3 * b[p].y[i];
+    }
+  const auto broken64 = make_force_model(c.material, b[0], Precision::Fp64)->compute(f[0]);
+  const auto broken32 = make_force_model(c.material, b[1], Precision::Fp32)->compute(f[1]);
+  EXPECT_GT(broken64, 0);
+  EXPECT_NEAR(double(broken32), double(broken64), 0.02 * double(broken64));
+  // The scale of one point's force: its largest bond force, c s V, at the largest stretch.
+  double worst = 0, scale = 0, sx = 0, sv = 0;
+  std::int64_t compared = 0;
+  for (std::int64_t i = 0; i < b[0].n(); ++i) {
+    scale = std::max(scale, std::abs(f[0].fx[i]) + std::abs(f[0].fy[i]));
+    sx += f[1].fx[i] * b[1].volume[i];
+    sv += std::abs(f[1].fx[i]) * b[1].volume[i];
+  }
+  for (std::int64_t i = 0; i < b[0].n(); ++i) {
+    const double d = std::hypot(f[1].fx[i] - f[0].fx[i], f[1].fy[i] - f[0].fy[i]);
+    if (d > 1e-3 * scale) continue;  // a bond broken in one precision only
+    worst = std::max(worst, d);
+    ++compared;
+  }
+  std::printf("fp32 forces: worst %.3g of the largest, %ld of %ld points compared, broken %ld "
+              "(fp64 %ld)\n",
+              worst / scale, long(compared), long(b[0].n()), long(broken32), long(broken64));
+  EXPECT_GT(compared, b[0].n() * 9 / 10);
+  EXPECT_GT(worst, 0);  // float arithmetic really ran
+  EXPECT_LT(worst, 3e-6 * scale);  // measured 4e-7; 3e-5 with the naive float stretch
+  EXPECT_LT(std::abs(sx), 1e-6 * sv);  // each point's float sum rounds once more
 }
 
 namespace {

@@ -72,6 +72,34 @@ TEST_P(PlateTension, AdrReachesTheElasticSolution) {
 }
 INSTANTIATE_TEST_SUITE_P(SurfaceCorrection, PlateTension, ::testing::Bool());
 
+// solver.precision = "fp32": the same plate, its bonds in float. The fitted strains agree with
+// the fp64 run's to 6e-5 (measured: 1.0e-5 and 2.9e-5) and so with the analytical answer as
+// the fp64 run does; the float stretch computed naively, (|xi + eta| - |xi|)/|xi|, misses the
+// bound (1.2e-4 and 2.3e-4, checked). ADR's residual stops at the float floor (3.4e-6).
+TEST(PlateTension, Fp32MatchesFp64AndTheElasticSolution) {
+  Case c = load_case(PDP_SOURCE_DIR "/cases/verification/plate-tension.toml");
+  Strain e[2];
+  double residual[2];
+  for (int p = 0; p < 2; ++p) {
+    c.solver.precision = p == 0 ? Precision::Fp64 : Precision::Fp32;
+    Simulation sim(c, body_of(c));
+    StepRecord rec;
+    for (int s = 0; s < c.solver.steps; ++s) rec = sim.advance();
+    e[p] = fitted_strain(sim, c, 10 * c.grid.dx);
+    residual[p] = rec.residual;
+  }
+  const double sigma = c.loading.sigma_x, E = c.material.E;
+  std::printf("fp32: eps_xx = %.7f sigma/E (fp64 %.7f), eps_yy = %.7f (fp64 %.7f) "
+              "-sigma/(3E), residual %.2g (fp64 %.2g)\n",
+              e[1].xx / (sigma / E), e[0].xx / (sigma / E), e[1].yy / (-sigma / (3 * E)),
+              e[0].yy / (-sigma / (3 * E)), residual[1], residual[0]);
+  EXPECT_NEAR(e[1].xx / e[0].xx, 1.0, 6e-5);
+  EXPECT_NEAR(e[1].yy / e[0].yy, 1.0, 6e-5);
+  EXPECT_NEAR(e[1].xx / (sigma / E), 1.0, 0.02);
+  EXPECT_NEAR(e[1].yy / (-sigma / (3 * E)), 1.0, 0.02);
+  EXPECT_LT(residual[1], 1e-4);
+}
+
 TEST(ExplicitDynamics, SuddenTractionConservesEnergy) {
   // A step load on an undamaged PMB bar: the work of the (constant) edge traction must equal
   // kinetic + strain energy at every instant of the undamped motion.
