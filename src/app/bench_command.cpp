@@ -52,9 +52,11 @@ int bench_command(const BenchArgs& args) {
   const double setup_cpu_s = cpu_s() - cpu_before;
   const std::int64_t bonds = sim.body().bonds();
   sim.advance();  // first touch of every array outside the timing
+  const double steps_cpu_before = cpu_s();
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < args.steps; ++s) sim.advance();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double steps_cpu_s = cpu_s() - steps_cpu_before;
   nlohmann::ordered_json j;
   j["points"] = sim.body().points();
   j["m"] = args.m;
@@ -66,6 +68,9 @@ int bench_command(const BenchArgs& args) {
   j["threads"] = omp_get_max_threads();
   j["seconds"] = seconds;
   j["bond_updates_per_s"] = double(bonds) * args.steps / seconds;
+  // Per CPU second of all threads: what another job on the machine changes least (it is the
+  // wall rate times the threads where they are not waiting).
+  j["bond_updates_per_cpu_s"] = double(bonds) * args.steps / steps_cpu_s;
   j["force_fraction"] = sim.timings().force_s / (sim.timings().force_s + sim.timings().update_s);
   j["seconds_per_step"] = seconds / args.steps;
   j["setup_s"] = setup_s;  // lattice, stencil, flaw cuts, surface correction, solver state

@@ -307,8 +307,9 @@ std::vector<KeyDef<Case>> make_case_keys() {
   k.push_back(choice<Precision, C>(
       "solver.precision",
       "arithmetic of the force sweep's bonds: doubles, or floats (stretch, law and force of "
-      "each bond in float, each point's force sum in double; about 1.5x to 2x faster, error "
-      "in README \"Run time against error\"); adr and explicit only (docs/precision.md)",
+      "each bond, and a point's sum over them, in float; integration in double): 1.1x to 1.3x "
+      "faster, errors of the size of a 1e-12 perturbation's (README \"Run time against "
+      "error\"); adr and explicit only (docs/precision.md)",
       [](C & c) -> auto& { return c.solver.precision; }));
   k.push_back(integer<C>(
       "output.every", "steps", 0, 1e9,
