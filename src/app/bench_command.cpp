@@ -1,6 +1,6 @@
 // `pdpipe bench`: bond updates per second of a full step (force loop + ADR update) on a
-// synthetic square plate (PMB or rock law) under traction, in fp64 or fp32 (--precision). Bonds are directed family entries, as
-// LAMMPS counts them, so the figure compares with LAMMPS PERI's.
+// synthetic square plate (PMB or rock law) under traction, in fp64 or fp32 (--precision). Bonds are
+// directed family entries, as LAMMPS counts them, so the figure compares with LAMMPS PERI's.
 #include <chrono>
 #include <cmath>
 #include <iostream>

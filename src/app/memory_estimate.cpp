@@ -78,8 +78,7 @@ double point_bytes(const Case& kase) {
                       int(kase.output.has(OutputField::StrainEnergyDensity));
   const bool adr = kase.solver.kind != SolverKind::Explicit;
   return 6 * 8 + 1 + (kase.grid.kind == GridKind::Mesh ? 0 : 4) + 8 * 8 + 2 * 8 +
-         (adr ? 2 * 8 : 0) + (kase.solver.precision == Precision::Fp32 ? 2 * 4 : 0) +
-         scalars * 8 +
+         (adr ? 2 * 8 : 0) + (kase.solver.precision == Precision::Fp32 ? 2 * 4 : 0) + scalars * 8 +
          (3 * 8 + 2 * 8 + 1 + 8 + 4 + scalars * 8 +
           (kase.output.has(OutputField::Displacement) ? 24 : 0));
 }

@@ -54,10 +54,10 @@ RockEnvelope rock_envelope(const MaterialSpec& m) {
   require_shape("c", m.gamma_c, m.beta_c);
 
   RockEnvelope e;
-  e.s2t = m.ft / m.E;  // Eq. 14
+  e.s2t = m.ft / m.E;         // Eq. 14
   e.s1t = m.gamma_t * e.s2t;  // Eq. 15
   e.st = m.beta_t * e.s2t;
-  e.s2c = -m.fc / m.E;  // Eq. 14, negative in compression
+  e.s2c = -m.fc / m.E;        // Eq. 14, negative in compression
   e.s1c = m.gamma_c * e.s2c;  // Eq. 15
   e.sc = m.beta_c * e.s2c;
 

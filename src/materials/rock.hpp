@@ -51,9 +51,24 @@ struct BasicRockEnvelope {
   // The envelope of another arithmetic, each constant rounded to T.
   template <class U>
   explicit BasicRockEnvelope(const BasicRockEnvelope<U>& e)
-      : s1t(T(e.s1t)), s2t(T(e.s2t)), st(T(e.st)), s1c(T(e.s1c)), s2c(T(e.s2c)), sc(T(e.sc)),
-        A(T(e.A)), B(T(e.B)), C(T(e.C)), D(T(e.D)), Ep(T(e.Ep)), F(T(e.F)), A3(T(e.A3)),
-        B2(T(e.B2)), Kc(T(e.Kc)), D3(T(e.D3)), Ep2(T(e.Ep2)), Kt(T(e.Kt)) {}
+      : s1t(T(e.s1t)),
+        s2t(T(e.s2t)),
+        st(T(e.st)),
+        s1c(T(e.s1c)),
+        s2c(T(e.s2c)),
+        sc(T(e.sc)),
+        A(T(e.A)),
+        B(T(e.B)),
+        C(T(e.C)),
+        D(T(e.D)),
+        Ep(T(e.Ep)),
+        F(T(e.F)),
+        A3(T(e.A3)),
+        B2(T(e.B2)),
+        Kc(T(e.Kc)),
+        D3(T(e.D3)),
+        Ep2(T(e.Ep2)),
+        Kt(T(e.Kt)) {}
 
   // True past the fracture stretches, where the bond is broken for good.
   bool beyond(T s) const { return (s > st) | (s < sc); }
@@ -65,9 +80,18 @@ struct BasicRockEnvelope {
   };
   Piece piece(T s, bool broken) const {
     const bool t = s > s1t, c = s < s1c, off = broken | beyond(s);
-    return {off ? T(0) : t ? D : c ? A : T(0),   // Eqs. 12-13
-            off ? T(0) : t ? Ep : c ? B : T(1),  // linear band: g/c = s
-            off ? T(0) : t ? F : c ? C : T(0)};
+    return {off ? T(0)
+            : t ? D
+            : c ? A
+                : T(0),  // Eqs. 12-13
+            off ? T(0)
+            : t ? Ep
+            : c ? B
+                : T(1),  // linear band: g/c = s
+            off ? T(0)
+            : t ? F
+            : c ? C
+                : T(0)};
   }
 
   // Eq. 19: g/c on the loading envelope, 0 past st and sc.

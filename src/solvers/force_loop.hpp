@@ -45,12 +45,12 @@ inline typename Law::History& history_at(typename Law::History* h, std::int64_t 
 
 // One directed bond i -> j of coefficient coef (0 = broken): stretch, law, and the force
 // density c g cf e/|e| (in T) added to the sums (fx, fy) of type A, cf = 0 if the law breaks
-// the bond now. Returns
-// whether the bond is broken after this evaluation (the caller records it for good).
+// the bond now. Returns whether the bond is broken after this evaluation (the caller records it
+// for good).
 // Commit = false is the trial evaluation of the quasi-static solver: the same force, with the
 // history left as it is (a copy of the history takes the update), so the iterates of an
 // increment cannot damage or break bonds; the caller then records no breakage either.
-template <bool Commit = true, BondLaw Law, class T = typename Law::Real, class A = double>
+template <bool Commit = true, BondLaw Law, class T = typename Law::Real, class A>
 inline bool bond_force(const Law& law, T c, T xix, T xiy, T len, T etax, T etay, T coef,
                        typename Law::History& hist, A& fx, A& fy) {
   const T ex = xix + etax, ey = xiy + etay;
@@ -69,16 +69,17 @@ inline bool bond_force(const Law& law, T c, T xix, T xiy, T len, T etax, T etay,
 }
 
 // Bonds of entry k for at most 64 cells of a row, columns [lo, hi): bit q - lo of `bits`
-// marks column q broken; fx, fy are the row's sums, by column. Stored: the intact coefficients are ec[q] (an edge run),
-// else the entry's constant ck. Returns the bits of the bonds broken after this evaluation.
-// Flattened: every law function is inlined here whatever the translation unit's inlining
-// budget (force_model.cpp instantiates every law; once g++'s unit-growth limit was reached it
-// called RockEnvelope::secant out of line, and the loop of the default law ran unvectorised).
-template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A = double>
-[[gnu::flatten]] inline std::uint64_t word_forces(
-    const Law& law, T c, T xix, T xiy, T len, T ck, const T* ec, std::uint64_t bits,
-    std::int64_t lo, std::int64_t hi, std::int64_t row0, std::ptrdiff_t off, const T* ux,
-    const T* uy, typename Law::History* h, A* fx, A* fy) {
+// marks column q broken; fx, fy are the row's sums, by column. Stored: the intact coefficients are
+// ec[q] (an edge run), else the entry's constant ck. Returns the bits of the bonds broken after
+// this evaluation. Flattened: every law function is inlined here whatever the translation unit's
+// inlining budget (force_model.cpp instantiates every law; once g++'s unit-growth limit was reached
+// it called RockEnvelope::secant out of line, and the loop of the default law ran unvectorised).
+template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A>
+[[gnu::flatten]] inline std::uint64_t word_forces(const Law& law, T c, T xix, T xiy, T len, T ck,
+                                                  const T* ec, std::uint64_t bits, std::int64_t lo,
+                                                  std::int64_t hi, std::int64_t row0,
+                                                  std::ptrdiff_t off, const T* ux, const T* uy,
+                                                  typename Law::History* h, A* fx, A* fy) {
   std::uint64_t now = 0;
   typename Law::History none{};
 #pragma omp simd reduction(| : now)
@@ -111,13 +112,12 @@ template <LinearBand Law>
 // Bonds whose stretch leaves the band add nothing here; their bits are returned, for the law.
 // Broken bonds add nothing and, unlike in word_forces, do not record their stretch: a broken
 // bond's history is never read again (the chunk skip below relies on the same).
-template <bool Stored, LinearBand Law, class T = typename Law::Real, class A = double>
+template <bool Stored, LinearBand Law, class T = typename Law::Real, class A>
 [[gnu::flatten]] inline std::uint64_t band_forces(const Law& law, T c, T xix, T xiy, T len, T ck,
-                                                  const T* ec, std::uint64_t bits,
-                                                  std::int64_t lo, std::int64_t hi,
-                                                  std::int64_t row0, std::ptrdiff_t off,
-                                                  const T* ux, const T* uy, A* fx,
-                                                  A* fy) {
+                                                  const T* ec, std::uint64_t bits, std::int64_t lo,
+                                                  std::int64_t hi, std::int64_t row0,
+                                                  std::ptrdiff_t off, const T* ux, const T* uy,
+                                                  A* fx, A* fy) {
   const T s_lo = law.band_lo(), s_hi = law.band_hi();
   std::uint64_t out = 0;
 #pragma omp simd reduction(| : out)
@@ -154,12 +154,12 @@ struct FreshChunks {
 // then the law for the bonds that left the band (the others marked broken for that pass,
 // adding +0, their fresh histories left as they are: bitwise word_forces' result). `known`
 // (if not null) holds the chunk's FreshChunks bit `kbit`, updated when committing.
-template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A = double>
+template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A>
 inline std::uint64_t chunk_forces(const Law& law, T c, T xix, T xiy, T len, T ck, const T* ec,
                                   std::uint64_t bits, std::int64_t lo, std::int64_t hi,
                                   std::int64_t row0, std::ptrdiff_t off, const T* ux, const T* uy,
-                                  typename Law::History* h, A* fx, A* fy,
-                                  std::uint64_t* known, std::uint64_t kbit) {
+                                  typename Law::History* h, A* fx, A* fy, std::uint64_t* known,
+                                  std::uint64_t kbit) {
   if constexpr (LinearBand<Law>) {
     bool fresh = true;
     if constexpr (Law::kHasHistory)
@@ -410,9 +410,9 @@ std::int64_t internal_forces(Body& body, const Law& law, HistoryArray<typename L
                         : stencil_forces<Commit>(body, law, hist, ux, uy, f, known);
 }
 template <bool Commit = true, BondLaw Law>
-  requires std::same_as<typename Law::Real, double>
-std::int64_t internal_forces(Body& body, const Law& law, HistoryArray<typename Law::History>& hist,
-                             Fields& f, FreshChunks* known = nullptr) {
+requires std::same_as<typename Law::Real, double> std::int64_t internal_forces(
+    Body& body, const Law& law, HistoryArray<typename Law::History>& hist, Fields& f,
+    FreshChunks* known = nullptr) {
   return internal_forces<Commit>(body, law, hist, f.ux.data(), f.uy.data(), f, known);
 }
 

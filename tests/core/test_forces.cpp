@@ -2,9 +2,9 @@
 // linear-band path giving bitwise the law's own result.
 #include <gtest/gtest.h>
 
+#include <omp.h>
 #include <cmath>
 #include <sstream>
-#include <omp.h>
 
 #include "core/kind_names.hpp"
 #include "io/case_toml.hpp"
@@ -178,12 +178,13 @@ TEST(ForceLoop, Fp32ForcesAreFp64sToFloatRounding) {
     worst = std::max(worst, d);
     ++compared;
   }
-  std::printf("fp32 forces: worst %.3g of the largest, %ld of %ld points compared, broken %ld "
-              "(fp64 %ld)\n",
-              worst / scale, long(compared), long(b[0].n()), long(broken32), long(broken64));
+  std::printf(
+      "fp32 forces: worst %.3g of the largest, %ld of %ld points compared, broken %ld "
+      "(fp64 %ld)\n",
+      worst / scale, long(compared), long(b[0].n()), long(broken32), long(broken64));
   EXPECT_GT(compared, b[0].n() * 9 / 10);
-  EXPECT_GT(worst, 0);  // float arithmetic really ran
-  EXPECT_LT(worst, 3e-6 * scale);  // measured 4e-7; 3e-5 with the naive float stretch
+  EXPECT_GT(worst, 0);                 // float arithmetic really ran
+  EXPECT_LT(worst, 3e-6 * scale);      // measured 4e-7; 3e-5 with the naive float stretch
   EXPECT_LT(std::abs(sx), 1e-6 * sv);  // each point's float sum rounds once more
 }
 

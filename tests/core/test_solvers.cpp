@@ -89,10 +89,11 @@ TEST(PlateTension, Fp32MatchesFp64AndTheElasticSolution) {
     residual[p] = rec.residual;
   }
   const double sigma = c.loading.sigma_x, E = c.material.E;
-  std::printf("fp32: eps_xx = %.7f sigma/E (fp64 %.7f), eps_yy = %.7f (fp64 %.7f) "
-              "-sigma/(3E), residual %.2g (fp64 %.2g)\n",
-              e[1].xx / (sigma / E), e[0].xx / (sigma / E), e[1].yy / (-sigma / (3 * E)),
-              e[0].yy / (-sigma / (3 * E)), residual[1], residual[0]);
+  std::printf(
+      "fp32: eps_xx = %.7f sigma/E (fp64 %.7f), eps_yy = %.7f (fp64 %.7f) "
+      "-sigma/(3E), residual %.2g (fp64 %.2g)\n",
+      e[1].xx / (sigma / E), e[0].xx / (sigma / E), e[1].yy / (-sigma / (3 * E)),
+      e[0].yy / (-sigma / (3 * E)), residual[1], residual[0]);
   EXPECT_NEAR(e[1].xx / e[0].xx, 1.0, 6e-5);
   EXPECT_NEAR(e[1].yy / e[0].yy, 1.0, 6e-5);
   EXPECT_NEAR(e[1].xx / (sigma / E), 1.0, 0.02);

@@ -45,10 +45,10 @@ void expect_same_law(const Law64& law64, const Law32& law32, const std::vector<f
     EXPECT_NEAR(double(g32), g64, tol) << "s = " << sf;
     EXPECT_NEAR(double(law32.slope_over_c(sf, h32)), law64.slope_over_c(double(sf), h64), 1e-5)
         << "s = " << sf;
-    EXPECT_NEAR(double(law32.damage(sf, h32)), law64.damage(double(sf), h64), 1e-5)
-        << "s = " << sf;
+    EXPECT_NEAR(double(law32.damage(sf, h32)), law64.damage(double(sf), h64), 1e-5) << "s = " << sf;
     const double w64 = law64.work_over_c(double(sf), h64);
-    EXPECT_NEAR(double(law32.work_over_c(sf, h32)), w64, 1e-6 * std::abs(w64) + 1e-9 * scale * scale)
+    EXPECT_NEAR(double(law32.work_over_c(sf, h32)), w64,
+                1e-6 * std::abs(w64) + 1e-9 * scale * scale)
         << "s = " << sf;
   }
   EXPECT_GT(broken, 0);  // the path broke the bond
