@@ -463,8 +463,9 @@ std::vector<CaseRule> make_rules() {
          if (c.solver.precision == Precision::Fp32 && c.solver.kind == SolverKind::Quasistatic)
            throw CaseError("solver.precision",
                            "\"fp32\" is for solver.kind = \"adr\" and \"explicit\": the "
-                           "quasi-static solver's residual does not fall below the rounding "
-                           "of float bond forces (docs/precision.md); use \"fp64\"");
+                           "quasi-static solver's residual stops at the rounding floor of float "
+                           "bond forces, not yet measured past damage (docs/precision.md); use "
+                           "\"fp64\"");
        }});
   r.push_back(
       {"quasi-static: `solver.tolerance` > 0 and 0 < `solver.min_increment` <= "

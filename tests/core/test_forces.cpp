@@ -184,7 +184,7 @@ TEST(ForceLoop, Fp32ForcesAreFp64sToFloatRounding) {
       worst / scale, long(compared), long(b[0].n()), long(broken32), long(broken64));
   EXPECT_GT(compared, b[0].n() * 9 / 10);
   EXPECT_GT(worst, 0);                 // float arithmetic really ran
-  EXPECT_LT(worst, 3e-6 * scale);      // measured 4e-7; 3e-5 with the naive float stretch
+  EXPECT_LT(worst, 3e-6 * scale);      // measured 1.2e-6; 5e-5 with the naive float stretch
   EXPECT_LT(std::abs(sx), 1e-6 * sv);  // each point's float sum rounds once more
 }
 
