@@ -99,6 +99,9 @@ inline constexpr double kQuasiStaticTolerance = 1e-4;
 inline constexpr int kQuasiStaticIncrements = 50;
 inline constexpr int kQuasiStaticHalvings = 256;
 inline constexpr int kNewtonSteps = 30;  // Newton steps of an attempt before ADR takes it over
+// The smallest quasi-static tolerance with solver.precision = "fp32": 25 times the residual
+// floor of float bond forces measured on the elastic plate (3.8e-6, docs/precision.md).
+inline constexpr double kFp32MinTolerance = 1e-4;
 
 struct SolverSpec {
   SolverKind kind = SolverKind::Adr;

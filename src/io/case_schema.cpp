@@ -309,7 +309,7 @@ std::vector<KeyDef<Case>> make_case_keys() {
       "arithmetic of the force sweep's bonds: doubles, or floats (stretch, law and force of "
       "each bond, and a point's sum over them, in float; integration in double): 1.1x to 1.3x "
       "faster, errors of the size of a 1e-12 perturbation's (README \"Run time against "
-      "error\"); adr and explicit only (docs/precision.md)",
+      "error\"); quasistatic only with solver.tolerance >= 1e-4 (docs/precision.md)",
       [](C & c) -> auto& { return c.solver.precision; }));
   k.push_back(integer<C>(
       "output.every", "steps", 0, 1e9,
@@ -458,14 +458,19 @@ std::vector<CaseRule> make_rules() {
                                        name_of(c.solver.kind), c.loading.end));
        }});
   r.push_back(
-      {"`solver.precision = \"fp32\"` with `solver.kind = \"adr\"` or `\"explicit\"` only",
+      {fmt::format("quasi-static with `solver.precision = \"fp32\"`: `solver.tolerance` >= "
+                   "{:g} (float forces leave a residual floor, docs/precision.md)",
+                   kFp32MinTolerance),
        [](const Case& c) {
-         if (c.solver.precision == Precision::Fp32 && c.solver.kind == SolverKind::Quasistatic)
-           throw CaseError("solver.precision",
-                           "\"fp32\" is for solver.kind = \"adr\" and \"explicit\": the "
-                           "quasi-static solver's residual stops at the rounding floor of float "
-                           "bond forces, not yet measured past damage (docs/precision.md); use "
-                           "\"fp64\"");
+         if (c.solver.precision == Precision::Fp32 && c.solver.kind == SolverKind::Quasistatic &&
+             c.solver.tolerance < kFp32MinTolerance)
+           throw CaseError(
+               "solver.tolerance",
+               fmt::format("must be >= {:g} with solver.precision = \"fp32\" and solver.kind = "
+                           "\"quasistatic\": the residual of float bond forces stops near 4e-6 "
+                           "(docs/precision.md); raise it or use solver.precision = \"fp64\", "
+                           "got {:g}",
+                           kFp32MinTolerance, c.solver.tolerance));
        }});
   r.push_back(
       {"quasi-static: `solver.tolerance` > 0 and 0 < `solver.min_increment` <= "

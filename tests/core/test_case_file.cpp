@@ -53,9 +53,13 @@ TEST(CaseFile, WrongTypeAndBadChoice) {
   expect_has(error_of("[solver]\nprecision = \"fp16\"\n"),
              "bad.toml: solver.precision: must be one of \"fp64\", \"fp32\", got \"fp16\"");
   expect_has(error_of("[solver]\nkind = \"quasistatic\"\nprecision = \"fp32\"\n"
-                      "[loading]\nend = -1e-4\n"),
-             "bad.toml: solver.precision: \"fp32\" is for solver.kind = \"adr\" and "
-             "\"explicit\"");
+                      "tolerance = 1e-5\n[loading]\nend = -1e-4\n"),
+             "bad.toml: solver.tolerance: must be >= 0.0001 with solver.precision = \"fp32\" "
+             "and solver.kind = \"quasistatic\"");
+  EXPECT_NO_THROW(
+      parse_case("[solver]\nkind = \"quasistatic\"\nprecision = \"fp32\"\n"
+                 "[loading]\nend = -1e-4\n",
+                 "ok.toml"));  // the default tolerance, 1e-4
 }
 
 TEST(CaseFile, SyntaxErrorGivesLineAndColumn) {

@@ -101,6 +101,32 @@ TEST(PlateTension, Fp32MatchesFp64AndTheElasticSolution) {
   EXPECT_LT(residual[1], 1e-4);
 }
 
+// The quasi-static solver in fp32 at its smallest accepted tolerance (kFp32MinTolerance): the
+// plate's increments converge as in fp64 and reach fp64's strains to float rounding.
+TEST(PlateTension, QuasistaticFp32ConvergesAtItsToleranceFloor) {
+  Case c = load_case(PDP_SOURCE_DIR "/cases/verification/plate-tension.toml");
+  c.solver.kind = SolverKind::Quasistatic;
+  c.solver.tolerance = kFp32MinTolerance;
+  c.solver.max_increment = 0.5;  // traction factor: two increments
+  c.solver.min_increment = 0.5;
+  Strain e[2];
+  for (int p = 0; p < 2; ++p) {
+    c.solver.precision = p == 0 ? Precision::Fp64 : Precision::Fp32;
+    Simulation sim(c, body_of(c));
+    int increments = 0;
+    while (!sim.finished()) {
+      const StepRecord rec = sim.advance();
+      EXPECT_LT(rec.residual, c.solver.tolerance);
+      EXPECT_EQ(rec.cuts, 0);
+      ++increments;
+    }
+    EXPECT_EQ(increments, 2);
+    e[p] = fitted_strain(sim, c, 10 * c.grid.dx);
+  }
+  EXPECT_NEAR(e[1].xx / e[0].xx, 1.0, 1e-4);
+  EXPECT_NEAR(e[1].yy / e[0].yy, 1.0, 1e-4);
+}
+
 TEST(ExplicitDynamics, SuddenTractionConservesEnergy) {
   // A step load on an undamaged PMB bar: the work of the (constant) edge traction must equal
   // kinetic + strain energy at every instant of the undamped motion.
