@@ -350,6 +350,7 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     j["tolerance"] = kase.solver.tolerance;
     j["increments"] = qs->stats().increments;
     j["cut_increments"] = qs->stats().cuts;
+    j["jumps"] = qs->stats().jumps;
     j["worst_residual"] = qs->stats().worst_residual;
     j["load_level"] = qs->level();
     j["load_level_unit"] =

@@ -25,6 +25,9 @@ enum class LoadingKind { Displacement, Traction };  // boundary layers or edge t
 enum class Lateral { Free, Fixed };                 // layer x displacement
 enum class SolverKind { Adr, Explicit, Quasistatic };
 enum class InnerSolver { Adr, Newton };  // the quasi-static solver's iteration
+// What the quasi-static solver does at a limit point: end the path, or jump to the post-snap
+// branch by relaxing the next level with the bond history live (README "Quasi-static solver").
+enum class AfterLimit { Stop, Relax };
 enum class FlawKind { Straight, Sinusoid, Polyline };
 enum class OutputField { Damage, BondDamage, StrainEnergyDensity, Displacement };
 constexpr int kOutputFields = 4;
@@ -109,6 +112,7 @@ struct SolverSpec {
   double max_increment = 0;  // |end| (traction: 1) / kQuasiStaticIncrements
   double min_increment = 0;  // max_increment / kQuasiStaticHalvings
   InnerSolver inner = InnerSolver::Newton;
+  AfterLimit after_limit = AfterLimit::Stop;
   int max_iterations = 20000;  // ADR iterations per attempt
   double max_broken_share = 1e-3;
   bool surface_correction = true;

@@ -49,6 +49,10 @@ struct EnumNames<InnerSolver> {
   static constexpr std::array<std::string_view, 2> names{"adr", "newton"};
 };
 template <>
+struct EnumNames<AfterLimit> {
+  static constexpr std::array<std::string_view, 2> names{"stop", "relax"};
+};
+template <>
 struct EnumNames<FlawKind> {
   static constexpr std::array<std::string_view, 3> names{"straight", "sinusoid", "polyline"};
 };

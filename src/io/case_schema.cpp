@@ -291,6 +291,13 @@ std::vector<KeyDef<Case>> make_case_keys() {
       "after 30 Newton steps or a failed line search; or adaptive dynamic relaxation "
       "alone (README \"Quasi-static solver\")",
       [](C & c) -> auto& { return c.solver.inner; }));
+  k.push_back(choice<AfterLimit, C>(
+      "solver.after_limit",
+      "quasi-static, displacement loading: at a limit point (no increment converges at "
+      "solver.min_increment) end the path there, or relax the next level with bonds "
+      "breaking (the snap, a dynamic jump at one load level) and go on from the state it "
+      "settles in (README \"Quasi-static solver\")",
+      [](C & c) -> auto& { return c.solver.after_limit; }));
   k.push_back(integer<C>(
       "solver.max_iterations", "-", 1, 1e8,
       "quasi-static: ADR iterations of one attempt before its increment is "

@@ -17,8 +17,9 @@
 namespace pdp {
 
 // 3: breakage as bits on the uniform grid; 4: the rock law's history in
-// material.history_precision's width (16-bit codes by default)
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+// material.history_precision's width (16-bit codes by default); 5: the quasi-static solver's
+// jump past a limit point (solver.after_limit) in its state
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 
 struct CheckpointHeader {
   std::string pdpipe_version;

@@ -13,9 +13,9 @@ std::string response_header() {
 }
 
 std::string response_row(const StepRecord& r) {
-  return fmt::format("{},{:.10g},{:.10g},{:.10g},{},{:.6g},{:.6g},{}\n", r.step, r.time,
+  return fmt::format("{},{:.10g},{:.10g},{:.10g},{},{:.6g},{:.6g},{},{}\n", r.step, r.time,
                      r.axial_strain, r.axial_stress * 1e-6, r.broken, r.damping, r.residual,
-                     r.iterations);
+                     r.iterations, int(r.jump));
 }
 
 std::vector<StepRecord> read_response_rows(const std::filesystem::path& file, int last_step) {
@@ -25,6 +25,7 @@ std::vector<StepRecord> read_response_rows(const std::filesystem::path& file, in
              &stress = t.column("axial_stress_MPa"), &broken = t.column("broken_bonds"),
              &damping = t.column("damping"), &residual = t.column("residual"),
              &iterations = t.column("iterations");
+  const bool jumps = t.columns.count("jump") > 0;  // tables written before the column have none
   std::vector<StepRecord> rows;
   for (std::size_t i = 0; i < t.rows() && step[i] <= last_step; ++i) {
     StepRecord r;
@@ -36,6 +37,7 @@ std::vector<StepRecord> read_response_rows(const std::filesystem::path& file, in
     r.damping = damping[i];
     r.residual = residual[i];
     r.iterations = int(iterations[i]);
+    r.jump = jumps && t.column("jump")[i] != 0;
     rows.push_back(r);
   }
   return rows;

@@ -24,6 +24,11 @@ bool IncrementControl::halve() {
   return true;
 }
 
+void IncrementControl::to_floor() {
+  const double left = rules_.end - s_.level;
+  s_.h = std::copysign(std::min(rules_.min_increment, std::abs(left)), left);
+}
+
 bool IncrementControl::relax_after_newton(int failures) const {
   return failures >= kNewtonFailures || at_floor();
 }

@@ -65,6 +65,8 @@ class IncrementControl {
   // Halves the increment; false (unchanged) when that would go below min_increment: a limit
   // point.
   bool halve();
+  // The increment of a jump past a limit point: min_increment, or what is left of the load.
+  void to_floor();
   // A Newton attempt failed, the `failures`-th of this increment: true hands it to ADR, false
   // halves it.
   bool relax_after_newton(int failures) const;

@@ -58,6 +58,8 @@ QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const L
       tol_(kase.solver.tolerance),
       min_inc_(kase.solver.min_increment),
       max_share_(kase.solver.max_broken_share),
+      jump_past_limits_(kase.solver.after_limit == AfterLimit::Relax &&
+                        kase.loading.kind == LoadingKind::Displacement),
       max_it_(kase.solver.max_iterations),
       lambda_(AdrIntegrator::fictitious_density(body, kase.solver.dt)),
       ux0_(body.n(), 0.0),
@@ -98,18 +100,39 @@ void QuasiStaticSolver::restore_converged(Fields& f) {
   in_attempt_ = false;
 }
 
+void QuasiStaticSolver::start_jump(Fields& f) {
+  control_.to_floor();
+  start_attempt(f);
+  relax_ = true;
+  jumping_ = true;
+}
+
 void QuasiStaticSolver::cut(Fields& f, const char* why) {
-  if (!control_.halve()) {
+  if (control_.at_floor() && jump_past_limits_ && !jumping_) {
+    ++pending_.cuts;
+    ++stats_.cuts;
+    start_jump(f);
+    return;
+  }
+  if (jumping_ || !control_.halve()) {
     // The attempts that found the limit point are part of the run's cost (at least one
     // attempt at min_increment iterated to max_iterations).
     stats_.abandoned = pending_.evaluations;
     stats_.evaluations += pending_.evaluations;
     restore_converged(f);
+    if (jumping_)
+      throw LimitPoint(fmt::format(
+          "a limit point at load level {:.6g} that the jump past it did not settle ({}): the "
+          "relaxation at the next level, bonds breaking, did not reach solver.tolerance = {:.3g} "
+          "with no bond breaking in solver.max_iterations = {} iterations; to look further, "
+          "raise solver.max_iterations or loosen solver.tolerance",
+          control_.level(), why, tol_, max_it_));
     throw LimitPoint(
         fmt::format("a limit point at load level {:.6g}: no increment beyond it converges ({}) "
                     "even at solver.min_increment = {:.4g}, so the last row is the peak of the "
-                    "equilibrium path; to look further, raise solver.max_iterations (now {}), "
-                    "lower solver.min_increment or loosen solver.tolerance (now {:.3g})",
+                    "equilibrium path; to look further, set solver.after_limit = \"relax\", "
+                    "raise solver.max_iterations (now {}), lower solver.min_increment or loosen "
+                    "solver.tolerance (now {:.3g})",
                     control_.level(), why, min_inc_, max_it_, tol_));
   }
   ++pending_.cuts;
@@ -118,9 +141,9 @@ void QuasiStaticSolver::cut(Fields& f, const char* why) {
 }
 
 double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& would_break,
-                                  double& force_s) {
+                                  double& force_s, bool live) {
   const auto t0 = std::chrono::steady_clock::now();
-  would_break = forces.trial(f);
+  would_break = live ? forces.compute(f) : forces.trial(f);
   force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++pending_.evaluations;
 
@@ -155,7 +178,9 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   const double sn = sums[0], sd = sums[1], sr = sums[2], sf = sums[3];
   const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
   residual_ = first ? residual : std::min(residual_, residual);  // for the runaway test
-  if (residual < tol_ || (sr == 0.0)) return residual;           // converged: leave u as evaluated
+  // Converged: leave u as evaluated (live: only once the evaluation broke no bond, so that the
+  // forces are those of the committed history at u).
+  if ((residual < tol_ || sr == 0.0) && !(live && would_break > 0)) return residual;
 
   // A non-positive quotient (a softening mode dominates) keeps the last damping rather than
   // none: undamped, the iterates of an unstable increment would oscillate for long.
@@ -217,6 +242,7 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
                                   IncrementResult& out) {
   if (!in_attempt_) {
     pending_ = IncrementResult{};
+    jumping_ = false;
     control_.begin_increment();
     if (nk_) nk_->refresh(intact_);
     relax_ = !nk_;
@@ -226,10 +252,22 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
   for (;;) {
     if (stop && stop()) return false;
     std::int64_t would_break = 0;
-    const double residual = relax_ ? iterate(f, forces, would_break, pending_.force_s)
+    const double residual = relax_ ? iterate(f, forces, would_break, pending_.force_s, jumping_)
                                    : newton(f, forces, would_break, pending_.force_s);
     pending_.residual = residual;
     pending_.damping = damping_;
+    if (jumping_) {  // the snap: bonds broke as they passed their critical stretch
+      pending_.broken += would_break;
+      intact_ -= would_break;
+      if (residual < tol_ && would_break == 0) return commit(f, forces, residual, out);
+      if (!std::isfinite(residual))
+        cut(f, "the relaxation diverged");
+      else if (it_ >= max_it_)
+        cut(f, fmt::format("residual {:.3g}, {} bonds broken in the last iteration",
+                           residual, would_break)
+                   .c_str());
+      continue;
+    }
     if (!(residual < tol_)) {
       // Newton stalls where bonds leave their envelope for the secant in numbers (damage
       // localising, or a branch becoming unstable): the increment is relaxed by ADR instead,
@@ -269,46 +307,61 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
       cut(f, "the slope of the response falls: a peak is near");
       continue;
     }
-    // Accept: commit the converged state (same forces, history updated, bonds broken).
+    return commit(f, forces, residual, out);
+  }
+}
+
+bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
+                               IncrementResult& out) {
+  const double stress = load_.stress(f) * (load_.sense() == Sense::Compression ? 1.0 : -1.0);
+  std::int64_t broken = pending_.broken;
+  if (!jumping_) {
+    // Commit the converged state (same forces, history updated, bonds broken). A jump's
+    // state is committed already: its last evaluation was live and broke none.
     const auto t0 = std::chrono::steady_clock::now();
-    const std::int64_t broken = forces.compute(f);
+    broken = forces.compute(f);
     pending_.force_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     pending_.broken = broken;
-    IncrementControl::Attempt done;
-    done.cuts = pending_.cuts;
-    done.relaxed = pending_.relaxed;
-    done.adr = relax_;
-    done.iterations = it_;
-    done.broken = broken;
-    done.intact = intact_;
-    control_.accept(stress, done);
     intact_ -= broken;
-    uxp_.swap(ux0_);
-    uyp_.swap(uy0_);
-    ux0_ = f.ux;
-    uy0_ = f.uy;
-    have_prev_ = true;
-    in_attempt_ = false;
-    pending_.level = control_.level();
-    ++stats_.increments;
-    stats_.evaluations += pending_.evaluations;
-    stats_.worst_residual = std::max(stats_.worst_residual, residual);
-    out = pending_;
-    return true;
   }
+  IncrementControl::Attempt done;
+  done.cuts = pending_.cuts;
+  done.relaxed = pending_.relaxed;
+  done.adr = relax_;
+  done.iterations = it_;
+  done.broken = broken;
+  done.intact = intact_ + broken;  // before the increment
+  control_.accept(stress, done);
+  uxp_.swap(ux0_);
+  uyp_.swap(uy0_);
+  ux0_ = f.ux;
+  uy0_ = f.uy;
+  // Across a jump the path is not smooth: the next attempt starts from the jump's state,
+  // on a preconditioner of its cracked body.
+  have_prev_ = !jumping_;
+  if (jumping_ && nk_) nk_->factorize();
+  in_attempt_ = false;
+  pending_.level = control_.level();
+  pending_.jump = jumping_;
+  stats_.jumps += jumping_;
+  ++stats_.increments;
+  stats_.evaluations += pending_.evaluations;
+  stats_.worst_residual = std::max(stats_.worst_residual, residual);
+  out = pending_;
+  return true;
 }
 
 void QuasiStaticSolver::write(std::ostream& out) const {
-  // The controller's state in the order of the fields it replaced (the format is unchanged).
+  // The controller's state in the order of the fields it replaced.
   const IncrementControl::State& c = control_.state();
   put(out, c.level), put(out, c.last_h), put(out, c.stress), put(out, c.slope), put(out, c.rising);
   put(out, have_prev_);
   put(out, intact_), put(out, in_attempt_), put(out, first_), put(out, c.h), put(out, damping_);
   put(out, it_), put(out, pending_), put(out, stats_);
   put(out, residual_), put(out, eta_), put(out, would_break_), put(out, relax_);
-  put(out, newton_failures_);
+  put(out, newton_failures_), put(out, jumping_);
   for (const auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) put_vec(out, *v);
   if (nk_) nk_->write(out);
 }
@@ -320,7 +373,7 @@ void QuasiStaticSolver::read(std::istream& in) {
   get(in, intact_), get(in, in_attempt_), get(in, first_), get(in, c.h), get(in, damping_);
   get(in, it_), get(in, pending_), get(in, stats_);
   get(in, residual_), get(in, eta_), get(in, would_break_), get(in, relax_);
-  get(in, newton_failures_);
+  get(in, newton_failures_), get(in, jumping_);
   for (auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) get_vec(in, *v);
   if (nk_) nk_->read(in);
 }

@@ -31,6 +31,15 @@
 // a quarter of max_iterations), breaking at most a quarter of max_broken_share of the bonds.
 // A Newton attempt also fails early when it stalls near the tolerance
 // (IncrementControl::newton_stalled).
+//
+// With solver.after_limit = "relax" (displacement loading) a limit point does not end the path:
+// the next level (the last converged one + min_increment) is relaxed by ADR with the bond
+// history live (ForceModel::compute every iteration, bonds breaking as they pass their
+// critical stretch: the snap to the post-snap branch, a dynamic jump at one load level, as
+// the paper's scheme relaxes at fixed load) until the residual is under solver.tolerance and
+// no bond broke in the last iteration (solver.max_iterations: then LimitPoint). Its state is
+// committed as a jump row; the next increment starts from it (no extrapolation across the
+// jump) and loading goes on quasi-statically.
 #pragma once
 
 #include <functional>
@@ -63,12 +72,14 @@ struct IncrementResult {
   int evaluations = 0;      // force evaluations spent, rejected attempts and commit included
   int cuts = 0;             // attempts rejected on the way
   int relaxed = 0;          // Newton attempts handed to ADR
-  std::int64_t broken = 0;  // directed bonds broken at commit
+  std::int64_t broken = 0;  // directed bonds broken at commit (a jump: during its relaxation)
+  bool jump = false;        // reached by a jump past a limit point (solver.after_limit)
   double force_s = 0;       // wall time in the force loop
 };
 
 struct QuasiStaticStats {
   int increments = 0, cuts = 0;
+  int jumps = 0;  // increments reached by a jump past a limit point
   std::int64_t evaluations = 0;  // of the converged increments and of the abandoned attempts
   std::int64_t abandoned = 0;    // of the attempts of the increment a limit point ended
   double worst_residual = 0;
@@ -95,11 +106,16 @@ class QuasiStaticSolver {
   void apply_load(Fields& f, double level) const { load_.apply(f, level, 0.0); }
   void start_attempt(Fields& f);
   // One ADR iteration of the attempt on trial forces; returns the residual before the update.
-  double iterate(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s);
+  // A jump's iteration (live) evaluates by compute(), breaking bonds: would_break gets those
+  // broken, and the attempt has converged only once none broke.
+  double iterate(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s,
+                 bool live = false);
   // One Newton step of the attempt (the first call only evaluates); returns the residual of
   // the state it leaves, whose trial forces are evaluated, or NaN when no descent was found.
   double newton(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s);
   void cut(Fields& f, const char* why);
+  void start_jump(Fields& f);  // at a limit point with after_limit = relax
+  bool commit(Fields& f, ForceModel& forces, double residual, IncrementResult& out);
   void restore_converged(Fields& f);  // back to the last committed state, at its level
 
   const Body& body_;
@@ -107,6 +123,7 @@ class QuasiStaticSolver {
   std::unique_ptr<NewtonKrylov> nk_;  // set for solver.inner = "newton"
   IncrementControl control_;          // the increment rules and the path's committed level, stress
   double tol_, min_inc_, max_share_;
+  bool jump_past_limits_;  // solver.after_limit = relax, displacement loading
   int max_it_;
   double lambda_;
 
@@ -122,6 +139,7 @@ class QuasiStaticSolver {
   std::vector<double> fpx_, fpy_;  // F^(n-1) of the ADR iteration, free DOFs
   bool relax_ = true;              // this increment iterates by ADR (Newton failed, or not asked)
   int newton_failures_ = 0;        // Newton attempts of this increment that failed
+  bool jumping_ = false;           // this attempt is a jump past a limit point
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
   // residual (the runaway test), eta_ unused.
   double residual_ = 0, eta_ = 0;

@@ -25,6 +25,7 @@ struct StepRecord {
   double residual = 0;      // ADR relative residual after the step
   int iterations = 0;       // ADR iterations (quasi-static: force evaluations) on the step
   int cuts = 0;             // quasi-static: attempts of the increment rejected and halved
+  bool jump = false;        // quasi-static: reached by a jump past a limit point
   bool partial = false;     // stopped inside a quasi-static increment: not a response row
 };
 

@@ -95,6 +95,7 @@ StepRecord Simulation::advance() {
     rec.time = level_n = inc.level;
     rec.iterations = inc.evaluations;
     rec.cuts = inc.cuts;
+    rec.jump = inc.jump;
     rec.residual = inc.residual;
     rec.damping = inc.damping;
   } else if (explicit_) {

@@ -5,7 +5,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include "core/kind_names.hpp"
@@ -301,6 +303,58 @@ TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   EXPECT_GT(s.abandoned, 0);
   EXPECT_LT(s.abandoned, c.solver.max_iterations);
   EXPECT_EQ(s.evaluations, in_rows + s.abandoned);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
+// With solver.after_limit = "relax" the limit point of the small specimen is passed by a jump:
+// the next level relaxed with bonds breaking, its state a row marked as a jump whose stress is
+// under the peak; the path before it is the "stop" run's, and every row after it converged.
+TEST(QuasiStatic, JumpPastTheLimitPointGoesOnToTheEnd) {
+  Case c = small_compression();
+  c.loading.end = -8.5e-5;  // past the limit point at -8.25e-5 m and its jump
+  c.solver.max_iterations = 4000;
+  c.solver.after_limit = AfterLimit::Stop;
+  std::vector<StepRecord> stopped;
+  {
+    Simulation sim(c, body_of(c));
+    try {
+      while (!sim.finished()) stopped.push_back(sim.advance());
+    } catch (const LimitPoint&) {
+    }
+  }
+  c.solver.after_limit = AfterLimit::Relax;
+  c.solver.max_iterations = 20000;
+  Simulation sim(c, body_of(c));
+  std::vector<StepRecord> rows;
+  std::string ended;
+  try {
+    while (!sim.finished()) rows.push_back(sim.advance());
+  } catch (const LimitPoint& e) {
+    ended = e.what();
+  }
+  const Peak peak = find_peak(stopped, Sense::Compression);
+  ASSERT_GT(rows.size(), stopped.size()) << ended;
+  EXPECT_EQ(find_peak(rows, Sense::Compression).stress_MPa, peak.stress_MPa);  // bitwise
+  for (std::size_t r = 0; r < stopped.size(); ++r)
+    EXPECT_EQ(rows[r].axial_stress, stopped[r].axial_stress) << "increment " << r + 1;
+  const StepRecord& jump = rows[stopped.size()];
+  EXPECT_TRUE(jump.jump);
+  EXPECT_LT(jump.axial_stress * 1e-6, peak.stress_MPa);
+  EXPECT_GT(jump.broken, stopped.back().broken);
+  EXPECT_EQ(sim.quasistatic()->stats().jumps,
+            std::count_if(rows.begin(), rows.end(), [](const StepRecord& r) { return r.jump; }));
+  for (const auto& r : rows) EXPECT_LT(r.residual, c.solver.tolerance) << "row " << r.step;
+  if (ended.empty())
+    EXPECT_TRUE(sim.finished());
+  else
+    EXPECT_NE(ended.find("jump"), std::string::npos) << ended;
+  std::cerr << "rows " << rows.size() << " (stop: " << stopped.size() << "), jumps "
+            << sim.quasistatic()->stats().jumps << ", level " << sim.quasistatic()->level()
+            << ", last stress " << rows.back().axial_stress * 1e-6 << " MPa (peak "
+            << peak.stress_MPa << "), jump evaluations " << jump.iterations << " " << ended << "\n";
 }
 
 }  // namespace pdp
