@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <sstream>
 
 #include "core/kind_names.hpp"
@@ -277,6 +276,7 @@ namespace pdp {
 TEST(QuasiStatic, LimitPointEndsThePathAtTheLastConvergedState) {
   Case c = small_compression();
   c.loading.end = -1.6e-4;  // twice the peak's load level
+  c.solver.after_limit = AfterLimit::Stop;
   c.solver.max_iterations = 4000;
   Simulation sim(c, body_of(c));
   std::vector<StepRecord> rows;
@@ -311,8 +311,9 @@ namespace pdp {
 
 // With solver.after_limit = "relax" the limit point of the small specimen is passed by a jump:
 // the next level relaxed with bonds breaking, its state a row marked as a jump whose stress is
-// under the peak; the path before it is the "stop" run's, and every row after it converged.
-TEST(QuasiStatic, JumpPastTheLimitPointGoesOnToTheEnd) {
+// under the peak; the path before it is the "stop" run's (the same peak, bitwise), every row
+// converged to the tolerance, and a stop and resume inside the jump changes nothing.
+TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
   Case c = small_compression();
   c.loading.end = -8.5e-5;  // past the limit point at -8.25e-5 m and its jump
   c.solver.max_iterations = 4000;
@@ -320,41 +321,54 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnToTheEnd) {
   std::vector<StepRecord> stopped;
   {
     Simulation sim(c, body_of(c));
-    try {
-      while (!sim.finished()) stopped.push_back(sim.advance());
-    } catch (const LimitPoint&) {
-    }
+    EXPECT_THROW(
+        while (!sim.finished()) stopped.push_back(sim.advance()), LimitPoint);
   }
   c.solver.after_limit = AfterLimit::Relax;
-  c.solver.max_iterations = 20000;
+  c.solver.max_iterations = 20000;  // the jump's relaxation is long
   Simulation sim(c, body_of(c));
+  long polls = 0, jump_from = 0, jump_to = 0;
+  sim.set_stop([&] { return ++polls, false; });
   std::vector<StepRecord> rows;
-  std::string ended;
-  try {
-    while (!sim.finished()) rows.push_back(sim.advance());
-  } catch (const LimitPoint& e) {
-    ended = e.what();
+  while (!sim.finished()) {
+    const long before = polls;
+    rows.push_back(sim.advance());
+    if (rows.back().jump && jump_to == 0) jump_from = before, jump_to = polls;
   }
   const Peak peak = find_peak(stopped, Sense::Compression);
-  ASSERT_GT(rows.size(), stopped.size()) << ended;
   EXPECT_EQ(find_peak(rows, Sense::Compression).stress_MPa, peak.stress_MPa);  // bitwise
+  ASSERT_GT(rows.size(), stopped.size());
   for (std::size_t r = 0; r < stopped.size(); ++r)
     EXPECT_EQ(rows[r].axial_stress, stopped[r].axial_stress) << "increment " << r + 1;
   const StepRecord& jump = rows[stopped.size()];
-  EXPECT_TRUE(jump.jump);
+  ASSERT_TRUE(jump.jump);
   EXPECT_LT(jump.axial_stress * 1e-6, peak.stress_MPa);
   EXPECT_GT(jump.broken, stopped.back().broken);
   EXPECT_EQ(sim.quasistatic()->stats().jumps,
             std::count_if(rows.begin(), rows.end(), [](const StepRecord& r) { return r.jump; }));
   for (const auto& r : rows) EXPECT_LT(r.residual, c.solver.tolerance) << "row " << r.step;
-  if (ended.empty())
-    EXPECT_TRUE(sim.finished());
-  else
-    EXPECT_NE(ended.find("jump"), std::string::npos) << ended;
-  std::cerr << "rows " << rows.size() << " (stop: " << stopped.size() << "), jumps "
-            << sim.quasistatic()->stats().jumps << ", level " << sim.quasistatic()->level()
-            << ", last stress " << rows.back().axial_stress * 1e-6 << " MPa (peak "
-            << peak.stress_MPa << "), jump evaluations " << jump.iterations << " " << ended << "\n";
+
+  // Stopped inside the jump's relaxation (its last polls: the attempts before it at that
+  // level come first), checkpointed and resumed.
+  ASSERT_GT(jump_to - jump_from, 200);
+  Simulation first(c, body_of(c));
+  long n = 0;
+  first.set_stop([&] { return ++n == jump_to - 100; });
+  std::vector<StepRecord> resumed;
+  StepRecord rec;
+  while (!(rec = first.advance()).partial) resumed.push_back(rec);
+  ASSERT_EQ(resumed.size(), stopped.size());
+  std::stringstream checkpoint;
+  first.write_checkpoint(checkpoint);
+  Simulation second(c, body_of(c));
+  second.read_checkpoint(checkpoint);
+  while (!second.finished()) resumed.push_back(second.advance());
+  ASSERT_EQ(resumed.size(), rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    EXPECT_EQ(resumed[r].axial_stress, rows[r].axial_stress) << "increment " << r + 1;
+    EXPECT_EQ(resumed[r].jump, rows[r].jump) << "increment " << r + 1;
+  }
+  EXPECT_EQ(second.fields().ux, sim.fields().ux);
 }
 
 }  // namespace pdp
