@@ -182,3 +182,18 @@ TEST(IncrementControl, LandsOnLoadingEndExactly) {
 }
 
 }  // namespace pdp
+
+namespace pdp {
+
+// A jump past a limit point takes min_increment in the load's sense, or what is left of the
+// load when that is less.
+TEST(IncrementControl, AJumpTakesMinIncrementOrWhatIsLeft) {
+  IncrementControl c(compression());
+  c.to_floor();
+  EXPECT_EQ(c.h(), -1e-4 / 16);
+  c.state().level = -1e-3 + 1e-6;
+  c.to_floor();
+  EXPECT_DOUBLE_EQ(c.h(), -1e-6);
+}
+
+}  // namespace pdp
