@@ -193,7 +193,7 @@ TEST(IncrementControl, AJumpTakesMinIncrementOrWhatIsLeft) {
   EXPECT_EQ(c.h(), -1e-4 / 16);
   c.state().level = -1e-3 + 1e-6;
   c.to_floor();
-  EXPECT_DOUBLE_EQ(c.h(), -1e-6);
+  EXPECT_NEAR(c.h(), -1e-6, 1e-18);  // end - level, rounded
 }
 
 }  // namespace pdp
