@@ -53,6 +53,10 @@ struct EnumNames<Precision> {
   static constexpr std::array<std::string_view, 2> names{"fp64", "fp32"};
 };
 template <>
+struct EnumNames<AfterLimit> {
+  static constexpr std::array<std::string_view, 2> names{"stop", "relax"};
+};
+template <>
 struct EnumNames<FlawKind> {
   static constexpr std::array<std::string_view, 3> names{"straight", "sinusoid", "polyline"};
 };
