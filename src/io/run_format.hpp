@@ -35,8 +35,8 @@ inline constexpr char kImages[] = "images";
 // residual (ADR), iterations (force evaluations in the step), jump (1: a quasi-static row
 // reached by a jump past a limit point, solver.after_limit; a table without it has none).
 inline constexpr std::array<const char*, 9> kResponseColumns = {
-    "step",    "time",     "axial_strain", "axial_stress_MPa", "broken_bonds",
-    "damping", "residual", "iterations",   "jump"};
+    "step",     "time",       "axial_strain", "axial_stress_MPa", "broken_bonds", "damping",
+    "residual", "iterations", "jump"};
 
 // "frames/frame_NNNNNN.vtu"; a run over several MPI ranks (pieces) writes
 // "frames/frame_NNNNNN.pvtu", listing one piece per rank, piece_name(step, rank).

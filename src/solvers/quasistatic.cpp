@@ -263,8 +263,8 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
       if (!std::isfinite(residual))
         cut(f, "the relaxation diverged");
       else if (it_ >= max_it_)
-        cut(f, fmt::format("residual {:.3g}, {} bonds broken in the last iteration",
-                           residual, would_break)
+        cut(f, fmt::format("residual {:.3g}, {} bonds broken in the last iteration", residual,
+                           would_break)
                    .c_str());
       continue;
     }

@@ -79,7 +79,7 @@ struct IncrementResult {
 
 struct QuasiStaticStats {
   int increments = 0, cuts = 0;
-  int jumps = 0;  // increments reached by a jump past a limit point
+  int jumps = 0;                 // increments reached by a jump past a limit point
   std::int64_t evaluations = 0;  // of the converged increments and of the abandoned attempts
   std::int64_t abandoned = 0;    // of the attempts of the increment a limit point ended
   double worst_residual = 0;

@@ -321,8 +321,7 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
   std::vector<StepRecord> stopped;
   {
     Simulation sim(c, body_of(c));
-    EXPECT_THROW(
-        while (!sim.finished()) stopped.push_back(sim.advance()), LimitPoint);
+    EXPECT_THROW(while (!sim.finished()) stopped.push_back(sim.advance()), LimitPoint);
   }
   c.solver.after_limit = AfterLimit::Relax;
   c.solver.max_iterations = 20000;  // the jump's relaxation is long
