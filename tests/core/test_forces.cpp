@@ -66,26 +66,31 @@ TEST(ForceLoop, InternalForcesSumToZero) {
 
 class EachPrecision : public ::testing::TestWithParam<Precision> {};
 
+namespace {
+// The case run to its last step on `threads` threads: displacements and the bonds broken.
+struct ThreadRun {
+  std::vector<double> ux, uy;
+  std::int64_t broken = 0;
+};
+ThreadRun run_on_threads(const Case& c, int threads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  Simulation sim(c, body_of(c));
+  StepRecord last;
+  for (int s = 0; s < c.solver.steps; ++s) last = sim.advance();
+  omp_set_num_threads(saved);
+  return {sim.fields().ux, sim.fields().uy, last.broken};
+}
+}  // namespace
+
 TEST_P(EachPrecision, SameResultWithOneAndTwoThreads) {
   Case c = small_plate();
   c.solver.precision = GetParam();
-  std::vector<double> ux[2], uy[2];
-  std::int64_t broken[2];
-  const int saved = omp_get_max_threads();
-  for (int t = 0; t < 2; ++t) {
-    omp_set_num_threads(t + 1);
-    Simulation sim(c, body_of(c));
-    StepRecord last;
-    for (int s = 0; s < c.solver.steps; ++s) last = sim.advance();
-    ux[t] = sim.fields().ux;
-    uy[t] = sim.fields().uy;
-    broken[t] = last.broken;
-  }
-  omp_set_num_threads(saved);
-  EXPECT_GT(broken[0], 0);
-  EXPECT_EQ(broken[0], broken[1]);
-  EXPECT_EQ(ux[0], ux[1]);  // bitwise: per-point sums in a fixed order, row-ordered reductions
-  EXPECT_EQ(uy[0], uy[1]);
+  const ThreadRun one = run_on_threads(c, 1), two = run_on_threads(c, 2);
+  EXPECT_GT(one.broken, 0);
+  EXPECT_EQ(one.broken, two.broken);
+  EXPECT_EQ(one.ux, two.ux);  // bitwise: per-point sums in a fixed order, row-ordered reductions
+  EXPECT_EQ(one.uy, two.uy);
 }
 
 // The rock law (irreversible, 16-bit history: band path and law), through breakage.
@@ -96,21 +101,10 @@ TEST_P(EachPrecision, RockLawSameResultWithOneAndTwoThreads) {
   c.material.fc = 20e6;
   c.loading.rate = -4e-7;
   c.solver.precision = GetParam();
-  std::vector<double> ux[2];
-  std::int64_t broken[2];
-  const int saved = omp_get_max_threads();
-  for (int t = 0; t < 2; ++t) {
-    omp_set_num_threads(t + 1);
-    Simulation sim(c, body_of(c));
-    StepRecord last;
-    for (int s = 0; s < c.solver.steps; ++s) last = sim.advance();
-    ux[t] = sim.fields().ux;
-    broken[t] = last.broken;
-  }
-  omp_set_num_threads(saved);
-  EXPECT_GT(broken[0], 0);
-  EXPECT_EQ(broken[0], broken[1]);
-  EXPECT_EQ(ux[0], ux[1]);
+  const ThreadRun one = run_on_threads(c, 1), two = run_on_threads(c, 2);
+  EXPECT_GT(one.broken, 0);
+  EXPECT_EQ(one.broken, two.broken);
+  EXPECT_EQ(one.ux, two.ux);
 }
 
 // An fp32 run stopped at a checkpoint and resumed ends bitwise as the run that went through:
