@@ -7,10 +7,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
-# -O1: the solver tests stay quick; no NDEBUG, so assertions stay on. No -Werror: under the
+# -O1: the solver tests stay quick; no NDEBUG, so assertions stay on. -g1: line tables only,
+# enough for the reports' file:line stacks, and the build takes a third less than with -g
+# (measured on force_model.cpp and test_forces.cpp). No -Werror: under the
 # sanitizers g++ 12 warns falsely (-Wmaybe-uninitialized in <regex>, <functional>); the Release
 # build is the one held warning-free.
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DPDP_SANITIZE=ON -DPDP_WERROR=OFF > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
 cmake --build "$build" -j"$(nproc)" --target unit_tests >> "$build.log" 2>&1 ||
   { tail -n 60 "$build.log"; exit 1; }
@@ -19,6 +21,9 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detec
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 cd "$build"
-# Left out: the two whole-run physics tests (12000 and 2 x 6000 steps). They run the same force
-# loop and integrators as the shorter tests, and take most of the sanitizer budget (minutes of CPU).
-ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.)' --output-on-failure -j2 --timeout 900
+# Left out: the whole-run physics tests (12000 steps, and the verification plate run to
+# convergence three times: with and without surface correction, and fp32 against fp64). They
+# run the same force loop and integrators as the shorter tests (the float sweep included:
+# ForceLoop.*InFloat, test_float_laws), and took most of the sanitizer budget (the fp32 plate
+# alone 124 s of 183).
+ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.|PlateTension\.Fp32Matches)' --output-on-failure -j2 --timeout 900
