@@ -40,11 +40,20 @@ Fields deformed(const Body& b) {
   return f;
 }
 
+// Every bond stretched to the tensile peak ft/E, past the linear band: after one evaluation
+// every history is stale and every chunk runs the full law (a damaged state).
+Fields past_the_band(const Body& b, const Case& c) {
+  Fields f = deformed(b);
+  const double peak = c.material.ft / c.material.E;
+  for (std::int64_t i = 0; i < b.n(); ++i) f.ux[i] += peak * b.x[i], f.uy[i] += peak * b.y[i];
+  return f;
+}
+
 template <class Law>
-void force_loop(benchmark::State& state, const char* model) {
+void force_loop(benchmark::State& state, const char* model, bool damaged = false) {
   const Case c = plate(state.range(0), int(state.range(1)), model);
   Body b = body_of(c);
-  Fields f = deformed(b);
+  Fields f = damaged ? past_the_band(b, c) : deformed(b);
   const Law law = [&] {
     if constexpr (std::is_same_v<Law, PmbLaw>) return PmbLaw{c.material.s0};
     else return Law(c.material);
@@ -53,6 +62,7 @@ void force_loop(benchmark::State& state, const char* model) {
   if constexpr (Law::kHasHistory) hist.assign(std::size_t(b.bond_slots()), {});
   FreshChunks known;  // kept across passes, as the solver keeps it
   const std::int64_t bonds = b.bonds();
+  if (damaged) internal_forces(b, law, hist, f, &known);
   for (auto _ : state) benchmark::DoNotOptimize(internal_forces(b, law, hist, f, &known));
   state.SetItemsProcessed(state.iterations() * bonds);
 }
@@ -70,6 +80,9 @@ void adr_step(benchmark::State& state) {
 
 void pmb(benchmark::State& s) { force_loop<PmbLaw>(s, "pmb"); }
 void rock_irreversible(benchmark::State& s) { force_loop<RockIrreversibleLaw<>>(s, "rock"); }
+void rock_irreversible_damaged(benchmark::State& s) {
+  force_loop<RockIrreversibleLaw<>>(s, "rock", true);
+}
 void rock_irreversible_fp32(benchmark::State& s) {
   force_loop<RockIrreversibleLaw<HistoryPrecision::Fp32>>(s, "rock");
 }
@@ -77,6 +90,7 @@ void rock_elastic(benchmark::State& s) { force_loop<RockElasticLaw>(s, "rock"); 
 
 BENCHMARK(pmb)->Args({250000, 4})->Args({250000, 3})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_irreversible)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(rock_irreversible_damaged)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_irreversible_fp32)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_elastic)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(adr_step)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();

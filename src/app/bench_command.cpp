@@ -47,6 +47,9 @@ int bench_command(const BenchArgs& args) {
   const double cpu_before = cpu_s();
   const auto t_setup = std::chrono::steady_clock::now();
   Simulation sim(c, build_body(c, geo.specimen, geo.flaws));
+  // Damaged: the first (untimed) step records every bond's stretch past the linear band in its
+  // history; the plate then relaxes under ADR, its bonds unloading along their secants.
+  if (args.prestrain > 0) sim.prestrain(args.prestrain * c.material.ft / c.material.E);
   const double setup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
   const double setup_cpu_s = cpu_s() - cpu_before;
@@ -62,6 +65,7 @@ int bench_command(const BenchArgs& args) {
   j["m"] = args.m;
   j["model"] = name_of(args.model);
   if (args.model == MaterialModel::Rock) j["history_precision"] = name_of(args.history_precision);
+  j["prestrain"] = args.prestrain;
   j["precision"] = name_of(args.precision);
   j["bonds"] = bonds;
   j["steps"] = args.steps;
@@ -71,6 +75,11 @@ int bench_command(const BenchArgs& args) {
   // Per CPU second of all threads: what another job on the machine changes least (it is the
   // wall rate times the threads where they are not waiting).
   j["bond_updates_per_cpu_s"] = double(bonds) * args.steps / steps_cpu_s;
+  // The share of the force loop's 64-bond chunks that ran the full law in the last step
+  // (the others took the linear band alone), and of bonds whose history is not fresh.
+  const LawPaths paths = sim.law_paths();
+  j["law_chunk_share"] = double(paths.law_chunks) / double(std::max<std::int64_t>(1, paths.chunks));
+  j["stale_bond_share"] = double(paths.stale_bonds) / double(std::max<std::int64_t>(1, paths.bonds));
   j["force_fraction"] = sim.timings().force_s / (sim.timings().force_s + sim.timings().update_s);
   j["seconds_per_step"] = seconds / args.steps;
   j["setup_s"] = setup_s;  // lattice, stencil, flaw cuts, surface correction, solver state

@@ -90,6 +90,7 @@ struct BenchArgs {
   MaterialModel model = MaterialModel::Pmb;  // rock: the elastic range, full arithmetic
   HistoryPrecision history_precision = kDefaultHistoryPrecision;  // rock's history storage
   Precision precision = Precision::Fp64;  // the force sweep's arithmetic (solver.precision)
+  double prestrain = 0;  // initial isotropic stretch, in units of the tensile peak ft/E
 };
 int bench_command(const BenchArgs& args);
 

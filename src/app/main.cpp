@@ -143,6 +143,12 @@ int main(int argc, char** argv) {
       ->add_option("--precision", bench.precision,
                    "Arithmetic of the force sweep's bonds (solver.precision)")
       ->transform(CLI::CheckedTransformer(sweeps));
+  bench_cmd
+      ->add_option("--prestrain", bench.prestrain,
+                   "Start with every bond stretched by S times the tensile peak ft/E, so that "
+                   "the timed steps see damaged bonds (rock: the linear band ends at 0.8, "
+                   "fracture at 7; S > 0.8 sends every chunk through the full law)")
+      ->check(CLI::Range(0.0, 6.0));
 
   GeometryArgs geo;
   auto* geo_cmd = app.add_subcommand("geometry", "Build the material points of a case and write them, without solving");

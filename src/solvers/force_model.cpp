@@ -49,6 +49,9 @@ class BondForces final : public ForceModel {
                            bool energy) const override {
     return point_observables(body_, law_, hist_, f, damage, bond_damage, energy);
   }
+  LawPaths law_paths(const Fields& f) const override {
+    return pdp::law_paths(body_, law_, hist_, f.ux.data(), f.uy.data());
+  }
   void write_history(std::ostream& out) const override {
     out.write(reinterpret_cast<const char*>(hist_.data()),
               std::streamsize(hist_.size() * sizeof(typename Law::History)));

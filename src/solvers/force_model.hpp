@@ -10,6 +10,7 @@
 #include "core/body.hpp"
 #include "solvers/bond_stiffness.hpp"
 #include "solvers/fields.hpp"
+#include "solvers/law_paths.hpp"
 #include "solvers/observables.hpp"
 
 namespace pdp {
@@ -28,6 +29,8 @@ class ForceModel {
   virtual PointObservables observe(const Fields& f, bool damage, bool bond_damage,
                                    bool energy) const = 0;
   // Per-bond history for checkpoints (raw bytes; empty for laws without history).
+  // Which path each chunk of the force loop takes at f's displacements (solvers/law_paths.hpp).
+  virtual LawPaths law_paths(const Fields& f) const = 0;
   virtual void write_history(std::ostream& out) const = 0;
   virtual void read_history(std::istream& in) = 0;
 };

@@ -55,6 +55,10 @@ class Simulation {
     return forces_->observe(fields_, damage, bond_damage, energy);
   }
   const Timings& timings() const { return timings_; }
+  LawPaths law_paths() const { return forces_->law_paths(fields_); }
+  // Before the first step of an ADR case: start every point at u = strain (x, y), which
+  // stretches every bond by `strain` (`pdpipe bench --prestrain`).
+  void prestrain(double strain);
   const Load& load() const { return *load_; }
   const Case& kase() const { return case_; }
   double explicit_stable_dt() const { return stable_dt_; }

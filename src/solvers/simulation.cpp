@@ -63,6 +63,13 @@ Simulation::Simulation(Case kase, Body body)
   }
 }
 
+void Simulation::prestrain(double strain) {
+  for (std::int64_t i = 0; i < body_.n(); ++i) {
+    fields_.ux[i] = strain * body_.x[i];
+    fields_.uy[i] = strain * body_.y[i];
+  }
+}
+
 double Simulation::level(int step) const {
   const LoadingSpec& ld = case_.loading;
   if (ld.kind == LoadingKind::Traction)  // the ramp: a factor of the case's tractions
