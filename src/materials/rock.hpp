@@ -243,8 +243,13 @@ struct Q16Extremes {
   // The largest code whose stretch lies no farther from zero than s (0 within the band): the
   // truncated (shrunk) quotient, in doubles up to the one conversion so that g++ vectorises it.
   static std::uint32_t encode(double s, double s1, double inv_d) {
-    return std::uint32_t(std::int32_t(std::min(std::max((s - s1) * inv_d, 0.0), kTop + 1)));
+    return code_of(quotient(s, s1, inv_d));
   }
+  // encode() in its two steps: the clamped quotient, still a double, and its code.
+  static double quotient(double s, double s1, double inv_d) {
+    return std::min(std::max((s - s1) * inv_d, 0.0), kTop + 1);
+  }
+  static std::uint32_t code_of(double quotient) { return std::uint32_t(std::int32_t(quotient)); }
   // Decoded in doubles, then rounded to the law's R: rounding is monotone, so a decoded
   // extreme at or below a float stretch stays at or below it.
   template <class R = double>
@@ -255,11 +260,42 @@ struct Q16Extremes {
   R smin(const History& h) const {
     return R(decode(double(compressive(h)), s1c, dc));
   }
+  // Only the code of the stretch's own sign can grow: s >= 0 encodes as compressive code 0 and
+  // s < 0 as tensile code 0. So one quotient, with the sign's constants picked by selects: the
+  // codes of encoding s for both signs, bitwise, for every non-NaN s (a NaN, whose int
+  // conversion is undefined, may leave others). Every select is of doubles: g++ 12 compiled the
+  // force loop scalar when this selected the 32-bit codes by a comparison of doubles.
   template <class R>
   void record(History& h, R s) const {
-    const std::uint32_t t = std::max(tensile(h), encode(double(s), s1t, inv_dt));
-    const std::uint32_t c = std::max(compressive(h), encode(double(s), s1c, inv_dc));
+    const bool pos = double(s) >= 0.0;
+    const double q = quotient(double(s), pos ? s1t : s1c, pos ? inv_dt : inv_dc);
+    const std::uint32_t t = std::max(tensile(h), code_of(pos ? q : 0.0));
+    const std::uint32_t c = std::max(compressive(h), code_of(pos ? 0.0 : q));
     h.codes = t | c << 16;
+  }
+  // decode() as the vectorised force loop computes it: there g++ contracts it to one fma,
+  // s1 + q d rounded once (selecting s1 or 0 for q != 0).
+  static double decode_fused(double q, double s1, double d) {
+    return std::fma(q, d, double(q != 0.0) * s1);
+  }
+  // The smallest code whose stretch, decoded as in the force loop and rounded to R, lies past
+  // `past` (above it for the tensile codes, below for the compressive): comparing a code with
+  // it compares its decoded stretch with `past`, the decode being monotone in the code.
+  template <class R>
+  std::uint32_t first_code_past(R past, bool tension) const {
+    const auto beyond = [&](std::uint32_t q) {
+      const R x = R(tension ? decode_fused(double(q), s1t, dt) : decode_fused(double(q), s1c, dc));
+      return tension ? x > past : x < past;
+    };
+    std::uint32_t lo = 0, hi = std::uint32_t(kTop) + 2;  // beyond(hi) taken as true
+    while (lo < hi) {
+      const std::uint32_t mid = (lo + hi) / 2;
+      if (beyond(mid))
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    return lo;
   }
 };
 
@@ -280,7 +316,15 @@ struct RockIrreversibleLaw {
   using History = typename ExtremeStore<P>::History;
   static constexpr bool kHasHistory = true;
 
-  explicit RockIrreversibleLaw(const MaterialSpec& m) : env(m), store(env) {}
+  explicit RockIrreversibleLaw(const MaterialSpec& m) : env(m), store(env) {
+    if constexpr (P == HistoryPrecision::Q16) {
+      qt_past = store.first_code_past(env.st, true);
+      qc_past = store.first_code_past(env.sc, false);
+    }
+  }
+  // With the 16-bit store: the first tensile (compressive) code decoding past st (sc), so that
+  // `broken` of the stored extremes is two integer comparisons (Q16Extremes::first_code_past).
+  std::uint32_t qt_past = 0, qc_past = 0;
 
   // The stored extremes, and the extremes including the current stretch, which is exact where
   // the storage rounds it.
@@ -307,7 +351,15 @@ struct RockIrreversibleLaw {
     const T sh = s >= T(0) ? smax : smin;
     return gone ? T(0) : loading ? env.slope_over_c(s) : env.secant(sh);
   }
-  bool breaks(T s, const History& h) const { return broken(s_max_of(s, h), s_min_of(s, h)); }
+  // With the 16-bit store, broken(s_max_of(s, h), s_min_of(s, h)) without decoding: a stored
+  // extreme past st (sc) is a code of at least qt_past (qc_past).
+  bool breaks(T s, const History& h) const {
+    if constexpr (P == HistoryPrecision::Q16)
+      return (Q16Extremes::tensile(h) >= qt_past) | (Q16Extremes::compressive(h) >= qc_past) |
+             env.beyond(s);
+    else
+      return broken(s_max_of(s, h), s_min_of(s, h));
+  }
   // Work done on the bond: what both signs dissipated plus what the current secant stores,
   // 1/2 s^2 (1 - alpha(s_h)). With one sign loaded this is docs/model.md §4's
   // w(s_h) - 1/2 g(s_h) s_h (1 - (s/s_h)^2); summing both signs keeps it continuous at s = 0.

@@ -6,12 +6,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "../materials/q16_reference_law.hpp"
 #include "core/kind_names.hpp"
 #include "io/case_toml.hpp"
 #include "materials/rock.hpp"
 #include "model/build_body.hpp"
 #include "solvers/force_loop.hpp"
 #include "solvers/force_model.hpp"
+#include "solvers/law_paths.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {
@@ -275,6 +277,72 @@ TEST(ForceLoop, LinearBandPathIsBitwiseTheLawInFloat) {
   expect_band_path_is_the_law(RockIrreversibleLaw<HistoryPrecision::Q16, float>(c.material), c);
   c.material.history = History::Elastic;
   expect_band_path_is_the_law(BasicRockElasticLaw<float>(c.material), c);
+}
+
+namespace {
+
+// A damaged body: the left part of the plate starts stretched along x past the linear band
+// (its bonds' histories stale from the first step, beside fresh ones in the same chunks), and a
+// growing ripple then takes bonds everywhere past the band and to breaking. The 16-bit law
+// through the force loop (band path, FreshChunks, the full law) gives bitwise the
+// reference arithmetic's forces, breakage and histories (tests/materials/q16_reference_law.hpp),
+// committed and trial.
+template <class T>
+void expect_damaged_law_is_the_reference(const Case& c) {
+  const RockIrreversibleLaw<HistoryPrecision::Q16, T> law(c.material);
+  const test::ReferenceQ16Law<T> ref(c.material);
+  Body b[2] = {body_of(c), body_of(c)};
+  using H = typename decltype(law)::History;
+  HistoryArray<H> hist[2] = {zeroed_history<H>(b[0].bond_slots()),
+                             zeroed_history<H>(b[0].bond_slots())};
+  FreshChunks known;
+  Fields f[2] = {Fields(b[0].n()), Fields(b[0].n())};
+  double lo = 1e300, hi = -1e300;
+  for (std::int64_t i = 0; i < b[0].n(); ++i)
+    if (b[0].present(i)) lo = std::min(lo, b[0].x[i]), hi = std::max(hi, b[0].x[i]);
+  const double pre = 1.5 * c.material.ft / c.material.E, x0 = lo + 0.4 * (hi - lo);
+  std::int64_t broken = 0;
+  bool mixed = false;
+  for (int step = 1; step <= 12; ++step) {
+    for (int k = 0; k < 2; ++k)
+      for (std::int64_t i = 0; i < b[k].n(); ++i) {
+        if (!b[k].present(i)) continue;
+        const double x = b[k].x[i], y = b[k].y[i], a = 2.5e-7 * step * step;
+        f[k].ux[i] = a * std::sin(300 * x + 50 * y) + 3e-5 * step * x + pre * std::min(x, x0);
+        f[k].uy[i] = a * std::cos(200 * y) - 1e-5 * step * y;
+      }
+    const std::int64_t trial = sweep<false>(b[0], law, hist[0], f[0], &known);
+    EXPECT_EQ(trial, sweep<false>(b[1], ref, hist[1], f[1]));
+    EXPECT_EQ(f[0].fx, f[1].fx) << "step " << step;
+    const std::int64_t now = sweep(b[0], law, hist[0], f[0], &known);
+    EXPECT_EQ(now, sweep(b[1], ref, hist[1], f[1]));
+    broken += now;
+    EXPECT_EQ(f[0].fx, f[1].fx) << "step " << step;  // bitwise
+    EXPECT_EQ(f[0].fy, f[1].fy) << "step " << step;
+    EXPECT_EQ(b[0].grid.broken, b[1].grid.broken);
+    const LawPaths p = law_paths(b[0], RockIrreversibleLaw<HistoryPrecision::Q16>(c.material),
+                                 hist[0], f[0].ux.data(), f[0].uy.data());
+    mixed |= p.stale_bonds > 0 && p.stale_bonds < p.bonds / 2;
+    const int K = b[0].stencil.size();
+    for (int k = 0; k < K; ++k)
+      for (std::int64_t i = 0; i < b[0].n(); ++i) {
+        const std::int64_t r = i / b[0].lattice.nx, col = i % b[0].lattice.nx;
+        if (!b[0].present(i) || b[0].grid.is_broken(k, r, col)) continue;
+        const std::size_t at = std::size_t(k * b[0].n() + i);
+        ASSERT_EQ(hist[0][at].codes, hist[1][at].codes) << "step " << step;
+      }
+  }
+  EXPECT_TRUE(mixed);  // stale and fresh bonds side by side at some step
+  EXPECT_GT(broken, 0);
+}
+
+}  // namespace
+
+TEST(ForceLoop, DamagedLawPathIsBitwiseTheReference) {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  expect_damaged_law_is_the_reference<double>(c);
+  expect_damaged_law_is_the_reference<float>(c);
 }
 
 }  // namespace pdp

@@ -2,10 +2,14 @@
 // default with separate tensile and compressive envelopes, driven one bond at a time.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "materials/rock.hpp"
+#include "q16_reference_law.hpp"
 #include "rock_params.hpp"
 
 namespace pdp {
@@ -229,6 +233,68 @@ TEST_P(RockLawTest, Q16HistoryRoundsInwardWithinOneCode) {
   q.record(h, env.s2c);
   EXPECT_EQ(Q16Extremes::tensile(h), t);
   EXPECT_GT(Q16Extremes::compressive(h), 0u);
+}
+
+// The 16-bit law (one quotient to record a stretch, `breaks` from the codes) gives bitwise the
+// reference arithmetic's force, history and breakage, in doubles and in floats:
+// for stretches across both envelopes and at their ends, on histories with codes of every kind
+// (fresh, inside, at and around the first code past the fracture stretch, the top codes).
+template <class T>
+void expect_q16_path_is_the_reference(const MaterialSpec& m) {
+  const RockIrreversibleLaw<HistoryPrecision::Q16, T> law(m);
+  const test::ReferenceQ16Law<T> ref(m);
+  const auto& e = law.env;
+  using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+  const std::uint32_t top = std::uint32_t(Q16Extremes::kTop) + 1;
+  // The thresholds are the first codes decoding past st and sc.
+  const auto at = [](std::uint32_t t, std::uint32_t c) {
+    return typename decltype(law)::History{t | c << 16};
+  };
+  const Q16Extremes& store = law.store;
+  const auto tensile = [&](std::uint32_t q) {
+    return T(test::code_stretch(q, store.s1t, store.dt));
+  };
+  const auto compressive = [&](std::uint32_t q) {
+    return T(test::code_stretch(q, store.s1c, store.dc));
+  };
+  ASSERT_GT(tensile(law.qt_past), e.st);
+  ASSERT_LE(tensile(law.qt_past - 1), e.st);
+  ASSERT_LT(compressive(law.qc_past), e.sc);
+  ASSERT_GE(compressive(law.qc_past - 1), e.sc);
+  std::vector<std::uint32_t> codes = {0, 1, 2, 777, 32768, top - 2, top - 1, top};
+  for (const std::uint32_t q : {law.qt_past, law.qc_past})
+    for (const int d : {-2, -1, 0, 1}) codes.push_back(std::min(std::uint32_t(int(q) + d), top));
+  std::vector<T> stretches = {T(0), T(-0.0), e.s1t, e.s1c, e.s2t, e.s2c, e.st, e.sc};
+  for (const T s : std::vector<T>(stretches))
+    for (const T to : {T(-1), T(1)}) stretches.push_back(std::nextafter(s, to));
+  for (int i = 0; i <= 4000; ++i)
+    stretches.push_back(T(1.05 * e.sc + 1.05 * (e.st - e.sc) * i / 4000));
+  for (const std::uint32_t q : codes) {  // the stretches the codes stand for, and next to them
+    const T x = tensile(q), y = compressive(q);
+    for (const T s : {x, y})
+      stretches.insert(stretches.end(), {s, std::nextafter(s, T(-1)), std::nextafter(s, T(1))});
+  }
+  std::int64_t broken = 0, changed = 0;
+  for (const std::uint32_t t : codes)
+    for (const std::uint32_t c : codes)
+      for (const T s : stretches) {
+        auto h = at(t, c), h_ref = h;
+        const T g = law.g_over_c(s, h), g_ref = ref.g_over_c(s, h_ref);
+        ASSERT_EQ(std::bit_cast<Bits>(g), std::bit_cast<Bits>(g_ref))
+            << "t " << t << " c " << c << " s " << s;
+        ASSERT_EQ(h.codes, h_ref.codes) << "t " << t << " c " << c << " s " << s;
+        const bool b = law.breaks(s, h);
+        ASSERT_EQ(b, ref.breaks(s, h_ref)) << "t " << t << " c " << c << " s " << s;
+        broken += b;
+        changed += h.codes != at(t, c).codes;
+      }
+  EXPECT_GT(broken, 0);
+  EXPECT_GT(changed, 0);
+}
+
+TEST_P(RockLawTest, Q16ForceLoopPathIsBitwiseTheReference) {
+  expect_q16_path_is_the_reference<double>(GetParam().spec());
+  expect_q16_path_is_the_reference<float>(GetParam().spec());
 }
 
 INSTANTIATE_TEST_SUITE_P(Params, RockLawTest,
