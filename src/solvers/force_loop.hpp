@@ -150,6 +150,28 @@ struct FreshChunks {
   void forget() { std::fill(bits.begin(), bits.end(), 0); }
 };
 
+// A fresh chunk after its band path: the bonds `out` that left the band through the law (the
+// others marked broken for that pass, adding +0, their fresh histories left as they are), and
+// its FreshChunks bit. Returns the bits of the bonds broken now.
+template <bool Commit, bool Stored, LinearBand Law, class T = typename Law::Real, class A>
+inline std::uint64_t band_exits(const Law& law, T c, T xix, T xiy, T len, T ck, const T* ec,
+                                std::uint64_t bits, std::uint64_t out, std::int64_t lo,
+                                std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
+                                const T* ux, const T* uy, typename Law::History* h, A* fx, A* fy,
+                                std::uint64_t* known, std::uint64_t kbit) {
+  const std::uint64_t now =
+      out == 0 ? 0
+               : word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, ~out, lo, hi, row0, off,
+                                             ux, uy, h, fx, fy) &
+                     out;
+  if constexpr (Commit && Law::kHasHistory)
+    if (known) {
+      const bool still = out == 0 || chunk_fresh(law, h, bits | now, lo, hi, row0);
+      *known = still ? *known | kbit : *known & ~kbit;
+    }
+  return now;
+}
+
 // One chunk through the law: for a LinearBand law whose chunk is fresh, the band path and
 // then the law for the bonds that left the band (the others marked broken for that pass,
 // adding +0, their fresh histories left as they are: bitwise word_forces' result). `known`
@@ -167,21 +189,88 @@ inline std::uint64_t chunk_forces(const Law& law, T c, T xix, T xiy, T len, T ck
     if (fresh) {
       const std::uint64_t out = band_forces<Stored>(law, c, xix, xiy, len, ck, ec, bits, lo, hi,
                                                     row0, off, ux, uy, fx, fy);
-      const std::uint64_t now =
-          out == 0 ? 0
-                   : word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, ~out, lo, hi, row0,
-                                                 off, ux, uy, h, fx, fy) &
-                         out;
-      if constexpr (Commit && Law::kHasHistory)
-        if (known) {
-          const bool still = out == 0 || chunk_fresh(law, h, bits | now, lo, hi, row0);
-          *known = still ? *known | kbit : *known & ~kbit;
-        }
-      return now;
+      return band_exits<Commit, Stored>(law, c, xix, xiy, len, ck, ec, bits, out, lo, hi, row0, off,
+                                        ux, uy, h, fx, fy, known, kbit);
     }
   }
   return word_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0, off, ux, uy,
                                      h, fx, fy);
+}
+
+// Columns [lo, hi) of one entry and row with no bond broken, their coefficients ec[q] (Stored)
+// or ck, for a law without history or a LinearBand law on chunks known fresh: whole runs of such
+// chunks in one vectorised loop, with no bits to shift and test in every lane and one loop
+// prologue instead of one per chunk (together a quarter of PMB's sweep). The arithmetic of
+// band_forces (LinearBand) or bond_force, so bitwise their forces. Returns whether a bond broke
+// (no band) or left the band; then the caller takes the run's chunks one by one (span_exits).
+template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A>
+[[gnu::flatten]] inline bool span_forces(const Law& law_in, T c, T xix, T xiy, T len, T ck,
+                                         const T* ec, std::int64_t lo, std::int64_t hi, std::int64_t row0,
+                                         std::ptrdiff_t off, const T* ux, const T* uy, A* fx,
+                                         A* fy) {
+  const Law law = law_in;  // a local copy: its constants stay in registers across the stores
+  unsigned any = 0;
+  if constexpr (LinearBand<Law>) {
+    const T s_lo = law.band_lo(), s_hi = law.band_hi();
+#pragma omp simd reduction(| : any)
+    for (std::int64_t q = lo; q < hi; ++q) {
+      const std::int64_t i = row0 + q;
+      const T etax = ux[i + off] - ux[i], etay = uy[i + off] - uy[i];
+      const T ex = xix + etax, ey = xiy + etay;
+      const T rr = std::sqrt(ex * ex + ey * ey);
+      const T s = bond_stretch(xix, xiy, len, etax, etay, rr);
+      const bool inside = (s >= s_lo) & (s <= s_hi);
+      const T intact = Stored ? ec[q] : ck;
+      const T cf = !inside ? T(0) : intact;
+      const T scale = c * s * cf / rr;  // band_forces'
+      fx[q] += A(scale * ex);
+      fy[q] += A(scale * ey);
+      any |= unsigned(!inside);
+    }
+  } else {
+    static_assert(!Law::kHasHistory);
+    typename Law::History none{};
+#pragma omp simd reduction(| : any)
+    for (std::int64_t q = lo; q < hi; ++q) {
+      const std::int64_t i = row0 + q;
+      any |= unsigned(bond_force<Commit>(law, c, xix, xiy, len, ux[i + off] - ux[i],
+                                         uy[i + off] - uy[i], Stored ? ec[q] : ck, none, fx[q],
+                                         fy[q]));
+    }
+  }
+  return any != 0;
+}
+
+// After span_forces reported a bond for the law, the chunk [lo, hi) of its run: the bits of the
+// bonds that left the band (LinearBand: then through the law, as chunk_forces does) or broke (no
+// band), recomputed from the same stretches; returns the bits of the bonds broken now.
+template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A>
+[[gnu::flatten]] inline std::uint64_t span_exits(const Law& law, T c, T xix, T xiy, T len, T ck,
+                                                 const T* ec, std::int64_t lo, std::int64_t hi,
+                                                 std::int64_t row0, std::ptrdiff_t off,
+                                                 const T* ux, const T* uy,
+                                                 typename Law::History* h, A* fx, A* fy,
+                                                 std::uint64_t* known, std::uint64_t kbit) {
+  std::uint64_t out = 0;
+  typename Law::History none{};
+#pragma omp simd reduction(| : out)
+  for (std::int64_t q = lo; q < hi; ++q) {
+    const std::int64_t i = row0 + q;
+    const T etax = ux[i + off] - ux[i], etay = uy[i + off] - uy[i];
+    const T ex = xix + etax, ey = xiy + etay;
+    const T s = bond_stretch(xix, xiy, len, etax, etay, std::sqrt(ex * ex + ey * ey));
+    bool exits;
+    if constexpr (LinearBand<Law>)
+      exits = !((s >= law.band_lo()) & (s <= law.band_hi()));
+    else
+      exits = law.breaks(s, none);
+    out |= std::uint64_t(exits) << (q - lo);
+  }
+  if constexpr (LinearBand<Law>)
+    return band_exits<Commit, Stored>(law, c, xix, xiy, len, ck, ec, 0, out, lo, hi, row0, off,
+                                     ux, uy, h, fx, fy, known, kbit);
+  else
+    return out;
 }
 
 // Chunks whose bonds are all broken add nothing (their force terms are +-0) and are
@@ -212,11 +301,15 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
     known->bits.assign(std::size_t(K * L.ny * kwords), 0);
   }
 
+  // Runs of chunks for span_forces: laws that need no history there.
+  constexpr bool kSpans = LinearBand<Law> || !Law::kHasHistory;
+
 #pragma omp parallel
   {
-    // A row holding edge cells runs as one stored run: its coefficients gathered into a buffer
-    // (in cache) rather than one short loop per run, each with its scalar remainder.
+    // The coefficients of a row's chunks that hold edge cells (`stored`), by column, refilled
+    // per entry for those chunks only: the other chunks use the entry's constant.
     std::vector<T> row_coef(std::size_t(L.nx), T(0));
+    std::vector<std::uint8_t> stored(std::size_t(chunks), 0);
     std::vector<Sum> row_fx(kRowSums ? std::size_t(L.nx) : 0), row_fy(row_fx.size());
 #pragma omp for schedule(static)
     for (int r = L.pad; r < L.ny - L.pad; ++r) {
@@ -234,7 +327,13 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
       }
       std::int64_t breaks = 0;
       const std::int64_t u0 = gb.run_offsets[r], u1 = gb.run_offsets[r + 1];
-      const bool mixed = u1 - u0 > 1 || (u1 > u0 && gb.runs[u0].first >= 0);
+      const auto chunk_of = [&](std::int64_t col) { return (col - L.pad) >> 6; };
+      std::fill(stored.begin(), stored.end(), std::uint8_t(0));
+      for (std::int64_t u = u0; u < u1; ++u)
+        if (gb.runs[u].first >= 0)
+          for (std::int64_t ch = chunk_of(gb.runs[u].begin); ch <= chunk_of(gb.runs[u].end - 1);
+               ++ch)
+            stored[ch] = 1;
       for (int k = 0; k < K; ++k) {
         const std::ptrdiff_t off = body.offset[k];
         const T xix = T(st.xi_x[k]), xiy = T(st.xi_y[k]), len = T(st.len[k]);
@@ -242,46 +341,93 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
         std::uint64_t* words = gb.words(k, r);
         std::uint64_t* kw = known ? known->bits.data() + (k * L.ny + r) * kwords : nullptr;
         typename Law::History* h = Law::kHasHistory ? hist.data() + k * n : nullptr;
-        if (mixed)
-          for (std::int64_t u = u0; u < u1; ++u) {
-            const GridBonds::Run run = gb.runs[u];
-            if (run.first < 0) {
-              std::fill(row_coef.begin() + run.begin, row_coef.begin() + run.end, ck);
-            } else {
-              const double* ec = gb.edge_coef.data() + k * gb.edge_cells + run.first;
-              std::copy(ec, ec + (run.end - run.begin), row_coef.begin() + run.begin);
-            }
-          }
-        const T* ec = mixed ? row_coef.data() : nullptr;  // coefficients by column
-        {
-          // Chunks of 64 columns from the row's start (only the last one shorter, so the
-          // vectorised loop has one remainder per row), their bits funnel-shifted from the two
-          // words they straddle.
-          const std::int64_t end = L.nx - L.pad;
-          for (std::int64_t lo = L.pad; lo < end; lo += 64) {
-            const std::int64_t hi = std::min<std::int64_t>(lo + 64, end), w = lo >> 6;
-            const int shift = int(lo & 63);
-            const bool straddles = shift != 0 && hi > ((w + 1) << 6);
-            const std::uint64_t bits =
-                (words[w] >> shift) | (straddles ? words[w + 1] << (64 - shift) : 0);
-            const std::uint64_t span =
-                hi - lo == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << (hi - lo)) - 1;
-            if ((~bits & span) == 0) continue;  // all broken
-            const std::int64_t chunk = (lo - L.pad) >> 6;
-            std::uint64_t* known_word = kw ? kw + (chunk >> 6) : nullptr;
-            const std::uint64_t kbit = std::uint64_t(1) << (chunk & 63);
-            const std::uint64_t now =
-                ec ? chunk_forces<Commit, true>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
-                                                off, ux, uy, h, rfx, rfy, known_word, kbit)
-                   : chunk_forces<Commit, false>(law, c, xix, xiy, len, ck, ec, bits, lo, hi, row0,
-                                                 off, ux, uy, h, rfx, rfy, known_word, kbit);
-            breaks += std::popcount(now & ~bits);
-            if constexpr (Commit) {
-              words[w] |= now << shift;
-              if (straddles) words[w + 1] |= now >> (64 - shift);
-            }
+        for (std::int64_t u = u0; u < u1; ++u) {
+          const GridBonds::Run run = gb.runs[u];
+          if (run.first >= 0) {
+            const double* ec = gb.edge_coef.data() + k * gb.edge_cells + run.first;
+            std::copy(ec, ec + (run.end - run.begin), row_coef.begin() + run.begin);
+          } else {
+            for (std::int64_t ch = chunk_of(run.begin); ch <= chunk_of(run.end - 1); ++ch)
+              if (stored[ch])
+                std::fill(row_coef.begin() + std::max<std::int64_t>(run.begin, L.pad + 64 * ch),
+                          row_coef.begin() + std::min<std::int64_t>(run.end, L.pad + 64 * ch + 64),
+                          ck);
           }
         }
+        // Chunks of 64 columns from the row's start (only the last one shorter, so the
+        // vectorised loop has one remainder per row), their bits funnel-shifted from the two
+        // words they straddle. A run of chunks span_forces can take is gathered first.
+        const std::int64_t end = L.nx - L.pad;
+        const T* const no_coef = nullptr;
+        std::int64_t span_lo = L.pad, span_hi = L.pad;  // the run gathered: [span_lo, span_hi)
+        // The bonds of the chunk at lo broken now: counted, and recorded when committing.
+        const auto record = [&](std::int64_t lo, std::uint64_t now) {
+          breaks += std::popcount(now);
+          if constexpr (Commit) {
+            const std::int64_t w = lo >> 6, shift = lo & 63;
+            words[w] |= now << shift;
+            if (shift != 0 && std::min<std::int64_t>(lo + 64, end) > ((w + 1) << 6))
+              words[w + 1] |= now >> (64 - shift);
+          }
+        };
+        bool span_stored = false;  // the run's coefficients: by column (row_coef) or ck
+        const auto flush_span = [&] {
+          if constexpr (kSpans) {
+            const auto run = [&]<bool Stored>() {
+              const T* ec = Stored ? row_coef.data() : no_coef;
+              if (!span_forces<Commit, Stored>(law, c, xix, xiy, len, ck, ec, span_lo, span_hi,
+                                               row0, off, ux, uy, rfx, rfy))
+                return;
+              for (std::int64_t lo = span_lo; lo < span_hi; lo += 64) {
+                const std::int64_t chunk = chunk_of(lo);
+                record(lo, span_exits<Commit, Stored>(
+                               law, c, xix, xiy, len, ck, ec, lo,
+                               std::min<std::int64_t>(lo + 64, end), row0, off, ux, uy, h, rfx,
+                               rfy, kw ? kw + (chunk >> 6) : nullptr,
+                               std::uint64_t(1) << (chunk & 63)));
+              }
+            };
+            if (span_hi > span_lo) {
+              if (span_stored)
+                run.template operator()<true>();
+              else
+                run.template operator()<false>();
+            }
+          }
+          span_lo = span_hi;
+        };
+        for (std::int64_t lo = L.pad; lo < end; lo += 64) {
+          const std::int64_t hi = std::min<std::int64_t>(lo + 64, end), w = lo >> 6;
+          const int shift = int(lo & 63);
+          const bool straddles = shift != 0 && hi > ((w + 1) << 6);
+          const std::uint64_t bits =
+              (words[w] >> shift) | (straddles ? words[w + 1] << (64 - shift) : 0);
+          const std::uint64_t span =
+              hi - lo == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << (hi - lo)) - 1;
+          const std::int64_t chunk = chunk_of(lo);
+          std::uint64_t* known_word = kw ? kw + (chunk >> 6) : nullptr;
+          const std::uint64_t kbit = std::uint64_t(1) << (chunk & 63);
+          if constexpr (kSpans) {
+            const bool fresh = !Law::kHasHistory || (known_word && (*known_word & kbit));
+            if ((bits & span) == 0 && fresh) {
+              if (span_hi > span_lo && span_stored != bool(stored[chunk])) flush_span();
+              span_stored = stored[chunk];
+              span_hi = hi;  // the run goes on
+              continue;
+            }
+          }
+          flush_span();
+          span_lo = span_hi = hi;
+          if ((~bits & span) == 0) continue;  // all broken
+          const std::uint64_t now =
+              stored[chunk]
+                  ? chunk_forces<Commit, true>(law, c, xix, xiy, len, ck, row_coef.data(), bits, lo,
+                                               hi, row0, off, ux, uy, h, rfx, rfy, known_word, kbit)
+                  : chunk_forces<Commit, false>(law, c, xix, xiy, len, ck, no_coef, bits, lo, hi,
+                                                row0, off, ux, uy, h, rfx, rfy, known_word, kbit);
+          record(lo, now & ~bits);
+        }
+        flush_span();
       }
       if constexpr (kRowSums)
         for (std::int64_t q = L.pad; q < L.nx - L.pad; ++q) {

@@ -9,6 +9,7 @@
 #include "../materials/q16_reference_law.hpp"
 #include "core/kind_names.hpp"
 #include "io/case_toml.hpp"
+#include "materials/pmb.hpp"
 #include "materials/rock.hpp"
 #include "model/build_body.hpp"
 #include "solvers/force_loop.hpp"
@@ -343,6 +344,92 @@ TEST(ForceLoop, DamagedLawPathIsBitwiseTheReference) {
   c.material.model = MaterialModel::Rock;
   expect_damaged_law_is_the_reference<double>(c);
   expect_damaged_law_is_the_reference<float>(c);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+namespace {
+
+// A plate several 64-column chunks wide with a flaw, so that a row has chunks of regular cells
+// (taken in runs by the sweep) and chunks of edge cells (the outline's and the flaw's).
+Case wide_flawed_plate() {
+  Case c = small_plate();
+  c.specimen.width = 0.3;
+  c.specimen.height = 0.024;
+  FlawSpec flaw;
+  flaw.length = 0.01;
+  flaw.angle_deg = 30;
+  c.flaws = {flaw};
+  return c;
+}
+
+// The plain sweep: every point's bonds in family order (Body::for_each_bond) through
+// bond_force, the point's sum in T, coefficients kept per bond in `coef` (zeroed on breaking).
+// Returns the bonds broken now.
+template <class Law>
+std::int64_t plain_sweep(const Body& b, const Law& law, std::vector<double>& coef, Fields& f) {
+  using T = typename Law::Real;
+  std::int64_t broken = 0;
+  typename Law::History none{};
+  for (std::int64_t i = 0; i < b.n(); ++i) {
+    T fx = 0, fy = 0;
+    if (b.present(i))
+      b.for_each_bond(i, [&](std::int64_t bb, std::int64_t j, double xix, double xiy, double len,
+                             double) {
+        const bool br = bond_force(law, T(b.c), T(xix), T(xiy), T(len), T(f.ux[j]) - T(f.ux[i]),
+                                   T(f.uy[j]) - T(f.uy[i]), T(coef[bb]), none, fx, fy);
+        if (br && coef[bb] != 0.0) {
+          ++broken;
+          coef[bb] = 0.0;
+        }
+      });
+    f.fx[i] = double(fx);
+    f.fy[i] = double(fy);
+  }
+  return broken;
+}
+
+// The grid sweep (runs of intact regular chunks, chunks with edge cells or broken bonds) against
+// the plain sweep on a wide flawed plate, through breakage: bitwise the same forces, the same
+// bonds broken. Bonds break inside runs of intact chunks as well as in chunks already damaged.
+template <class Law>
+void expect_grid_sweep_is_the_plain_sweep(const Law& law) {
+  const Case c = wide_flawed_plate();
+  Body b = body_of(c);
+  ASSERT_GT(b.lattice.nx - 2 * b.lattice.pad, 4 * 64);
+  std::vector<double> coef(std::size_t(b.bond_slots()));
+  for (std::int64_t bb = 0; bb < b.bond_slots(); ++bb) coef[bb] = b.bond_coef(bb);
+  HistoryArray<NoHistory> hist;
+  Fields f[2] = {Fields(b.n()), Fields(b.n())};
+  std::int64_t broken = 0;
+  for (int step = 1; step <= 8; ++step) {
+    for (std::int64_t i = 0; i < b.n(); ++i) {
+      if (!b.present(i)) continue;
+      const double x = b.x[i], y = b.y[i];
+      f[0].ux[i] = f[1].ux[i] = 2.5e-6 * step * std::sin(300 * x + 50 * y) + 3e-4 * step * x;
+      f[0].uy[i] = f[1].uy[i] = 2.5e-6 * step * std::cos(200 * y) - 1e-4 * step * y;
+    }
+    using T = typename Law::Real;
+    const std::vector<T> ux(f[0].ux.begin(), f[0].ux.end()), uy(f[0].uy.begin(), f[0].uy.end());
+    const std::int64_t now = internal_forces(b, law, hist, ux.data(), uy.data(), f[0]);
+    EXPECT_EQ(now, plain_sweep(b, law, coef, f[1])) << "step " << step;
+    EXPECT_EQ(f[0].fx, f[1].fx) << "step " << step;  // bitwise
+    EXPECT_EQ(f[0].fy, f[1].fy) << "step " << step;
+    broken += now;
+  }
+  std::int64_t differ = 0;
+  for (std::int64_t bb = 0; bb < b.bond_slots(); ++bb)
+    differ += (b.bond_coef(bb) == 0.0) != (coef[bb] == 0.0);
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(broken, 1000);
+}
+
+}  // namespace
+
+TEST(ForceLoop, GridSweepIsThePlainSweep) {
+  expect_grid_sweep_is_the_plain_sweep(PmbLaw{2e-3});
+  expect_grid_sweep_is_the_plain_sweep(BasicPmbLaw<float>{2e-3f});
 }
 
 }  // namespace pdp
