@@ -156,8 +156,8 @@ struct FreshChunks {
 template <bool Commit, bool Stored, LinearBand Law, class T = typename Law::Real, class A>
 inline std::uint64_t band_exits(const Law& law, T c, T xix, T xiy, T len, T ck, const T* ec,
                                 std::uint64_t bits, std::uint64_t out, std::int64_t lo,
-                                std::int64_t hi, std::int64_t row0, std::ptrdiff_t off,
-                                const T* ux, const T* uy, typename Law::History* h, A* fx, A* fy,
+                                std::int64_t hi, std::int64_t row0, std::ptrdiff_t off, const T* ux,
+                                const T* uy, typename Law::History* h, A* fx, A* fy,
                                 std::uint64_t* known, std::uint64_t kbit) {
   const std::uint64_t now =
       out == 0 ? 0
@@ -200,14 +200,15 @@ inline std::uint64_t chunk_forces(const Law& law, T c, T xix, T xiy, T len, T ck
 // Columns [lo, hi) of one entry and row with no bond broken, their coefficients ec[q] (Stored)
 // or ck, for a law without history or a LinearBand law on chunks known fresh: whole runs of such
 // chunks in one vectorised loop, with no bits to shift and test in every lane and one loop
-// prologue instead of one per chunk (together a quarter of PMB's sweep). The arithmetic of
+// prologue instead of one per chunk (perf put 30 % of the per-chunk PMB sweep's samples outside
+// its vector loop, and the bits' shifts were a fifth of the loop's vector work). The arithmetic of
 // band_forces (LinearBand) or bond_force, so bitwise their forces. Returns whether a bond broke
 // (no band) or left the band; then the caller takes the run's chunks one by one (span_exits).
 template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A>
 [[gnu::flatten]] inline bool span_forces(const Law& law_in, T c, T xix, T xiy, T len, T ck,
-                                         const T* ec, std::int64_t lo, std::int64_t hi, std::int64_t row0,
-                                         std::ptrdiff_t off, const T* ux, const T* uy, A* fx,
-                                         A* fy) {
+                                         const T* ec, std::int64_t lo, std::int64_t hi,
+                                         std::int64_t row0, std::ptrdiff_t off, const T* ux,
+                                         const T* uy, A* fx, A* fy) {
   const Law law = law_in;  // a local copy: its constants stay in registers across the stores
   unsigned any = 0;
   if constexpr (LinearBand<Law>) {
@@ -247,10 +248,9 @@ template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, c
 template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, class A>
 [[gnu::flatten]] inline std::uint64_t span_exits(const Law& law, T c, T xix, T xiy, T len, T ck,
                                                  const T* ec, std::int64_t lo, std::int64_t hi,
-                                                 std::int64_t row0, std::ptrdiff_t off,
-                                                 const T* ux, const T* uy,
-                                                 typename Law::History* h, A* fx, A* fy,
-                                                 std::uint64_t* known, std::uint64_t kbit) {
+                                                 std::int64_t row0, std::ptrdiff_t off, const T* ux,
+                                                 const T* uy, typename Law::History* h, A* fx,
+                                                 A* fy, std::uint64_t* known, std::uint64_t kbit) {
   std::uint64_t out = 0;
   typename Law::History none{};
 #pragma omp simd reduction(| : out)
@@ -267,8 +267,8 @@ template <bool Commit, bool Stored, BondLaw Law, class T = typename Law::Real, c
     out |= std::uint64_t(exits) << (q - lo);
   }
   if constexpr (LinearBand<Law>)
-    return band_exits<Commit, Stored>(law, c, xix, xiy, len, ck, ec, 0, out, lo, hi, row0, off,
-                                     ux, uy, h, fx, fy, known, kbit);
+    return band_exits<Commit, Stored>(law, c, xix, xiy, len, ck, ec, 0, out, lo, hi, row0, off, ux,
+                                      uy, h, fx, fy, known, kbit);
   else
     return out;
 }
@@ -382,9 +382,8 @@ std::int64_t stencil_forces(Body& body, const Law& law, HistoryArray<typename La
                 const std::int64_t chunk = chunk_of(lo);
                 record(lo, span_exits<Commit, Stored>(
                                law, c, xix, xiy, len, ck, ec, lo,
-                               std::min<std::int64_t>(lo + 64, end), row0, off, ux, uy, h, rfx,
-                               rfy, kw ? kw + (chunk >> 6) : nullptr,
-                               std::uint64_t(1) << (chunk & 63)));
+                               std::min<std::int64_t>(lo + 64, end), row0, off, ux, uy, h, rfx, rfy,
+                               kw ? kw + (chunk >> 6) : nullptr, std::uint64_t(1) << (chunk & 63)));
               }
             };
             if (span_hi > span_lo) {

@@ -375,15 +375,15 @@ std::int64_t plain_sweep(const Body& b, const Law& law, std::vector<double>& coe
   for (std::int64_t i = 0; i < b.n(); ++i) {
     T fx = 0, fy = 0;
     if (b.present(i))
-      b.for_each_bond(i, [&](std::int64_t bb, std::int64_t j, double xix, double xiy, double len,
-                             double) {
-        const bool br = bond_force(law, T(b.c), T(xix), T(xiy), T(len), T(f.ux[j]) - T(f.ux[i]),
-                                   T(f.uy[j]) - T(f.uy[i]), T(coef[bb]), none, fx, fy);
-        if (br && coef[bb] != 0.0) {
-          ++broken;
-          coef[bb] = 0.0;
-        }
-      });
+      b.for_each_bond(
+          i, [&](std::int64_t bb, std::int64_t j, double xix, double xiy, double len, double) {
+            const bool br = bond_force(law, T(b.c), T(xix), T(xiy), T(len), T(f.ux[j]) - T(f.ux[i]),
+                                       T(f.uy[j]) - T(f.uy[i]), T(coef[bb]), none, fx, fy);
+            if (br && coef[bb] != 0.0) {
+              ++broken;
+              coef[bb] = 0.0;
+            }
+          });
     f.fx[i] = double(fx);
     f.fy[i] = double(fy);
   }
