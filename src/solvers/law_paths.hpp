@@ -1,5 +1,6 @@
-// Which path of the uniform grid's force loop each 64-bond chunk takes (solvers/force_loop.hpp
-// chunk_forces), counted once off the hot path: how much of a step the full law costs in a
+// Which path of the uniform grid's force loop each 64-bond chunk takes (solvers/force_loop.hpp:
+// the band, whether through a run of chunks, span_forces, or one chunk, chunk_forces; or the
+// full law), counted once off the hot path: how much of a step the full law costs in a
 // damaged state (`pdpipe bench --prestrain`).
 #pragma once
 
