@@ -303,6 +303,12 @@ std::vector<KeyDef<Case>> make_case_keys() {
       "quasi-static: ADR iterations of one attempt before its increment is "
       "halved",
       [](C & c) -> auto& { return c.solver.max_iterations; }));
+  k.push_back(integer<C>(
+      "solver.max_jump_iterations", "-", 1, 1e8,
+      "quasi-static, solver.after_limit = \"relax\": passes over the bonds (live ADR "
+      "iterations, Newton's tangents, products and line searches, all its rounds together) "
+      "one jump past a limit point may spend before it ends the path with an error",
+      [](C & c) -> auto& { return c.solver.max_jump_iterations; }));
   k.push_back(number<C>(
       "solver.max_broken_share", "-", Range{0, 1, true, false},
       "quasi-static: an attempt that would break more than this share of the "

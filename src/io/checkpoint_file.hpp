@@ -18,8 +18,9 @@ namespace pdp {
 
 // 3: breakage as bits on the uniform grid; 4: the rock law's history in
 // material.history_precision's width (16-bit codes by default); 5: the quasi-static solver's
-// jump past a limit point (solver.after_limit) in its state
-inline constexpr std::uint32_t kCheckpointVersion = 5;
+// jump past a limit point (solver.after_limit) in its state; 6: the jump's hand-off to Newton
+// (its quiet iterations, its start) in that state
+inline constexpr std::uint32_t kCheckpointVersion = 6;
 
 struct CheckpointHeader {
   std::string pdpipe_version;

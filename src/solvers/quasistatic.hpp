@@ -37,9 +37,15 @@
 // history live (ForceModel::compute every iteration, bonds breaking as they pass their
 // critical stretch: the snap to the post-snap branch, a dynamic jump at one load level, as
 // the paper's scheme relaxes at fixed load) until the residual is under solver.tolerance and
-// no bond broke in the last iteration (solver.max_iterations: then LimitPoint). Its state is
-// committed as a jump row; the next increment starts from it (no extrapolation across the
-// jump) and loading goes on quasi-statically.
+// no bond broke in the last iteration. On a cracked body that relaxation settles slowly once
+// the snap is over (its rate is set by the softest mode), so once no bond has broken for
+// kQuietWindow iterations the state goes to Newton (solver.inner = "newton") with the history
+// of the last live evaluation frozen, as in a normal increment; its converged state is then
+// committed, and if that commit breaks bonds the jump goes back to live relaxation from there
+// (a failed Newton likewise), and so on. A jump that has not settled within
+// solver.max_jump_iterations passes over the bonds, all its rounds together, ends the path
+// (LimitPoint naming the key). Its state is committed as a jump row; the next increment
+// starts from it (no extrapolation across the jump) and loading goes on quasi-statically.
 #pragma once
 
 #include <functional>
@@ -74,12 +80,14 @@ struct IncrementResult {
   int relaxed = 0;          // Newton attempts handed to ADR
   std::int64_t broken = 0;  // directed bonds broken at commit (a jump: during its relaxation)
   bool jump = false;        // reached by a jump past a limit point (solver.after_limit)
+  int handoffs = 0;         // a jump: its quiet relaxed states handed to Newton
   double force_s = 0;       // wall time in the force loop
 };
 
 struct QuasiStaticStats {
   int increments = 0, cuts = 0;
   int jumps = 0;                 // increments reached by a jump past a limit point
+  int handoffs = 0;              // of the jumps' relaxed states to Newton
   std::int64_t evaluations = 0;  // of the converged increments and of the abandoned attempts
   std::int64_t abandoned = 0;    // of the attempts of the increment a limit point ended
   double worst_residual = 0;
@@ -95,6 +103,8 @@ class QuasiStaticSolver {
                  IncrementResult& out);
   bool finished() const { return control_.finished(); }
   double level() const { return control_.level(); }
+  // A jump's state is with Newton (for tests: a stop there must resume bitwise too).
+  bool newton_round() const { return jumping_ && !relax_; }
   const QuasiStaticStats& stats() const { return stats_; }
 
   void write(std::ostream& out) const;
@@ -115,6 +125,12 @@ class QuasiStaticSolver {
   double newton(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s);
   void cut(Fields& f, const char* why);
   void start_jump(Fields& f);  // at a limit point with after_limit = relax
+  // One iteration of a jump done: live ADR breaking bonds, or Newton on a frozen history;
+  // true when its state is settled and committed into `out`.
+  bool jump_step(Fields& f, ForceModel& forces, double residual, std::int64_t would_break,
+                 IncrementResult& out);
+  // A jump's live relaxation from the current state, velocities zero.
+  void relax_live(Fields& f);
   bool commit(Fields& f, ForceModel& forces, double residual, IncrementResult& out);
   void restore_converged(Fields& f);  // back to the last committed state, at its level
 
@@ -124,7 +140,7 @@ class QuasiStaticSolver {
   IncrementControl control_;          // the increment rules and the path's committed level, stress
   double tol_, min_inc_, max_share_;
   bool jump_past_limits_;  // solver.after_limit = relax, displacement loading
-  int max_it_;
+  int max_it_, max_jump_it_;
   double lambda_;
 
   // Committed history of the path.
@@ -140,6 +156,15 @@ class QuasiStaticSolver {
   bool relax_ = true;              // this increment iterates by ADR (Newton failed, or not asked)
   int newton_failures_ = 0;        // Newton attempts of this increment that failed
   bool jumping_ = false;           // this attempt is a jump past a limit point
+  int quiet_ = 0;                  // a jump's live iterations since a bond last broke
+  int window_ = 0;                 // ... before its state goes to Newton (doubles on failure)
+  int jump_start_ = 0;             // pending_.evaluations when the jump began
+  // The live relaxation a Newton round of a jump took over, resumed if Newton fails.
+  struct LiveState {
+    std::vector<double> ux, uy, vx, vy;
+  } live_;
+  int live_it_ = 0;
+  double live_damping_ = 0;
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
   // residual (the runaway test), eta_ unused.
   double residual_ = 0, eta_ = 0;

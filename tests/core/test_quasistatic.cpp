@@ -324,7 +324,7 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
     EXPECT_THROW(while (!sim.finished()) stopped.push_back(sim.advance()), LimitPoint);
   }
   c.solver.after_limit = AfterLimit::Relax;
-  c.solver.max_iterations = 20000;  // the jump's relaxation is long
+  c.solver.max_jump_iterations = 20000;  // the jump's relaxation is long (about 15,000 passes)
   Simulation sim(c, body_of(c));
   long polls = 0, jump_from = 0, jump_to = 0;
   sim.set_stop([&] { return ++polls, false; });
@@ -368,6 +368,83 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
     EXPECT_EQ(resumed[r].jump, rows[r].jump) << "increment " << r + 1;
   }
   EXPECT_EQ(second.fields().ux, sim.fields().ux);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
+// A jump that does not settle within solver.max_jump_iterations ends the path at the limit
+// point, with an error naming that key (before, the jump shared solver.max_iterations with
+// every attempt and its message named that).
+TEST(QuasiStatic, AJumpPastItsCapEndsThePathNamingTheKey) {
+  Case c = small_compression();
+  c.loading.end = -8.5e-5;
+  c.solver.max_iterations = 4000;
+  c.solver.after_limit = AfterLimit::Relax;
+  c.solver.max_jump_iterations = 300;  // the jump needs about 15,000
+  Simulation sim(c, body_of(c));
+  std::vector<StepRecord> rows;
+  try {
+    while (!sim.finished()) rows.push_back(sim.advance());
+    FAIL() << "the jump settled within 300 passes";
+  } catch (const LimitPoint& e) {
+    EXPECT_NE(std::string(e.what()).find("solver.max_jump_iterations = 300"), std::string::npos)
+        << e.what();
+  }
+  for (const auto& r : rows) EXPECT_FALSE(r.jump);
+  EXPECT_GT(rows.size(), 3u);
+}
+
+// Once a jump's live relaxation breaks no bond for a while its state goes to Newton on the
+// frozen history. On this specimen Newton finds no descent there (the kinks of the histories
+// of the bonds still loading) and the relaxation goes on from where it was handed over: a stop
+// inside that Newton round resumes bitwise, and the path through it does not depend on the
+// thread count.
+TEST(QuasiStatic, AJumpsNewtonRoundResumesBitwiseOnAnyThreadCount) {
+  Case c = small_compression();
+  c.loading.end = -8.5e-5;
+  c.solver.max_iterations = 4000;
+  c.solver.after_limit = AfterLimit::Relax;
+  const int saved = omp_get_max_threads();
+  // 1 thread, then 2: stopped 20 polls after the first Newton round of the jump ends.
+  long begin = 0, end = 0;
+  std::vector<double> ux[2], uy[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    Simulation sim(c, body_of(c));
+    long n = 0;
+    sim.set_stop([&] {
+      ++n;
+      if (t == 0 && begin == 0 && sim.quasistatic()->newton_round()) begin = n;
+      if (t == 0 && begin > 0 && end == 0 && !sim.quasistatic()->newton_round()) end = n;
+      return end > 0 && n == end + 20;
+    });
+    while (!sim.advance().partial) ASSERT_FALSE(sim.finished());
+    ux[t] = sim.fields().ux;
+    uy[t] = sim.fields().uy;
+  }
+  omp_set_num_threads(saved);
+  ASSERT_GT(begin, 0);
+  ASSERT_GT(end, begin + 1);  // the round spans at least two polls: a stop lands inside it
+  EXPECT_EQ(ux[0], ux[1]);
+  EXPECT_EQ(uy[0], uy[1]);
+
+  Simulation first(c, body_of(c));
+  long n = 0;
+  first.set_stop([&] { return ++n == begin + 1; });
+  while (!first.advance().partial) ASSERT_FALSE(first.finished());
+  ASSERT_TRUE(first.quasistatic()->newton_round());
+  std::stringstream checkpoint;
+  first.write_checkpoint(checkpoint);
+  Simulation second(c, body_of(c));
+  second.read_checkpoint(checkpoint);
+  n = 0;  // begin polls done before the stop: end + 19 in all, as above
+  second.set_stop([&] { return ++n == end + 20 - begin; });
+  while (!second.advance().partial) ASSERT_FALSE(second.finished());
+  EXPECT_EQ(second.fields().ux, ux[0]);
+  EXPECT_EQ(second.fields().uy, uy[0]);
+  EXPECT_GT(second.quasistatic()->stats().increments, 0);
 }
 
 }  // namespace pdp
