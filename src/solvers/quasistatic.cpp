@@ -197,7 +197,7 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   }
   double sums[4];  // over the strips too, in block order (core/comm.hpp)
   comm::block_sums(body_, {&num, &den, &res, &ref}, sums);
-  const double sn = sums[0], sd = sums[1], sr = sums[2], sf = sums[3];
+  const double sn = sums[0], sd = sums[1], sr = sums[2], sf = std::max(sums[3], floor_sq());
   const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
   residual_ = first ? residual : std::min(residual_, residual);  // for the runaway test
   // Converged: leave u as evaluated (live: only once the evaluation broke no bond, so that the
@@ -237,11 +237,11 @@ double QuasiStaticSolver::newton(Fields& f, ForceModel& forces, std::int64_t& wo
     force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
-    residual_ = relative_residual(body_, f, load_.free_x(), load_.free_y(), block);
+    residual_ = relative_residual(body_, f, load_.free_x(), load_.free_y(), block, floor_sq());
     eta_ = 0.1;
     first_ = false;
   } else {
-    const NewtonKrylov::Step s = nk_->step(f, forces, residual_, eta_);
+    const NewtonKrylov::Step s = nk_->step(f, forces, residual_, eta_, floor_sq());
     pending_.evaluations += s.evaluations;
     force_s += s.force_s;
     ++it_;
@@ -407,6 +407,10 @@ bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
   uyp_.swap(uy0_);
   ux0_ = f.ux;
   uy0_ = f.uy;
+  {
+    const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
+    relative_residual(body_, f, load_.free_x(), load_.free_y(), block, 0.0, &loaded_sq_);
+  }
   // Across a jump the path is not smooth: the next attempt starts from the jump's state,
   // on a preconditioner of its cracked body.
   have_prev_ = !jumping_;
@@ -432,7 +436,7 @@ void QuasiStaticSolver::write(std::ostream& out) const {
   put(out, it_), put(out, pending_), put(out, stats_);
   put(out, residual_), put(out, eta_), put(out, would_break_), put(out, relax_);
   put(out, newton_failures_), put(out, jumping_), put(out, quiet_), put(out, window_);
-  put(out, jump_start_), put(out, live_it_), put(out, live_damping_);
+  put(out, jump_start_), put(out, live_it_), put(out, live_damping_), put(out, loaded_sq_);
   for (const auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) put_vec(out, *v);
   for (const auto* v : {&live_.ux, &live_.uy, &live_.vx, &live_.vy}) put_vec(out, *v);
   if (nk_) nk_->write(out);
@@ -446,7 +450,7 @@ void QuasiStaticSolver::read(std::istream& in) {
   get(in, it_), get(in, pending_), get(in, stats_);
   get(in, residual_), get(in, eta_), get(in, would_break_), get(in, relax_);
   get(in, newton_failures_), get(in, jumping_), get(in, quiet_), get(in, window_);
-  get(in, jump_start_), get(in, live_it_), get(in, live_damping_);
+  get(in, jump_start_), get(in, live_it_), get(in, live_damping_), get(in, loaded_sq_);
   for (auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) get_vec(in, *v);
   for (auto* v : {&live_.ux, &live_.uy, &live_.vx, &live_.vy}) get_vec(in, *v);
   if (nk_) nk_->read(in);

@@ -37,12 +37,17 @@
 // history live (ForceModel::compute every iteration, bonds breaking as they pass their
 // critical stretch: the snap to the post-snap branch, a dynamic jump at one load level, as
 // the paper's scheme relaxes at fixed load) until the residual is under solver.tolerance and
-// no bond broke in the last iteration. On a cracked body that relaxation settles slowly once
+// no bond broke in the last iteration, its residual measured against at least the loaded force
+// of the state before the jump (a specimen that fails in the jump carries next to nothing:
+// against that no state settles). On a cracked body that relaxation settles slowly once
 // the snap is over (its rate is set by the softest mode), so once no bond has broken for
 // kQuietWindow iterations the state goes to Newton (solver.inner = "newton") with the history
 // of the last live evaluation frozen, as in a normal increment; its converged state is then
-// committed, and if that commit breaks bonds the jump goes back to live relaxation from there
-// (a failed Newton likewise), and so on. A jump that has not settled within
+// committed, and if that commit breaks bonds the jump goes back to live relaxation from there,
+// and so on; a Newton round that fails hands the relaxation back where it took it over (the
+// path is then the one without the round) and the next waits twice as long. (Measured on the
+// coarse paper cases, Newton finds no descent from these states: README "Quasi-static
+// solver".) A jump that has not settled within
 // solver.max_jump_iterations passes over the bonds, all its rounds together, ends the path
 // (LimitPoint naming the key). Its state is committed as a jump row; the next increment
 // starts from it (no extrapolation across the jump) and loading goes on quasi-statically.
@@ -165,6 +170,9 @@ class QuasiStaticSolver {
   } live_;
   int live_it_ = 0;
   double live_damping_ = 0;
+  double loaded_sq_ = 0;  // sum |F_loaded|^2 of the last committed state
+  // A jump's residual is measured against at least the load carried before it.
+  double floor_sq() const { return jumping_ ? loaded_sq_ : 0.0; }
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
   // residual (the runaway test), eta_ unused.
   double residual_ = 0, eta_ = 0;
