@@ -14,6 +14,7 @@
 #include "io/run_table.hpp"
 #include "materials/rock.hpp"
 #include "model/build_body.hpp"
+#include "solvers/residual.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {
@@ -445,6 +446,35 @@ TEST(QuasiStatic, AJumpsNewtonRoundResumesBitwiseOnAnyThreadCount) {
   EXPECT_EQ(second.fields().ux, ux[0]);
   EXPECT_EQ(second.fields().uy, uy[0]);
   EXPECT_GT(second.quasistatic()->stats().increments, 0);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
+// The relative residual of a jump is measured against at least the loaded force before it: a
+// specimen failing in the jump carries next to nothing, and against that its residual stood
+// at 0.05 for 20,000 passes on coarse 4.2 (README "Quasi-static solver"). The floor only ever
+// raises the reference; below it the residual is the plain ratio.
+TEST(QuasiStatic, AJumpsResidualHasTheLoadBeforeItAsItsFloor) {
+  const Case c = small_compression();
+  const Body body = body_of(c);
+  const std::int64_t n = body.n();
+  Fields f(n);
+  std::vector<std::int64_t> at;  // two points of the body
+  for (std::int64_t i = 0; i < n && at.size() < 2; ++i)
+    if (body.region[i] != 0) at.push_back(i);
+  ASSERT_EQ(at.size(), 2u);
+  std::vector<double> mx(n, 1.0), my(n, 1.0);
+  mx[at[0]] = my[at[0]] = 0.0;         // loaded: its force is the reaction
+  f.fx[at[0]] = 3.0, f.fy[at[0]] = 4.0;  // |F_loaded|^2 = 25
+  f.fx[at[1]] = 0.5;                     // |F_free|^2 = 0.25
+  const std::int64_t block = body.lattice.nx;
+  double loaded = 0;
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 0.0, &loaded), 0.1);
+  EXPECT_DOUBLE_EQ(loaded, 25.0);
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 100.0), 0.05);  // the floor
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 4.0), 0.1);     // under it
 }
 
 }  // namespace pdp
