@@ -409,7 +409,9 @@ bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
   uy0_ = f.uy;
   {
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
-    relative_residual(body_, f, load_.free_x(), load_.free_y(), block, 0.0, &loaded_sq_);
+    double loaded_sq = 0;
+    relative_residual(body_, f, load_.free_x(), load_.free_y(), block, 0.0, &loaded_sq);
+    loaded_sq_ = std::max(loaded_sq_, loaded_sq);
   }
   // Across a jump the path is not smooth: the next attempt starts from the jump's state,
   // on a preconditioner of its cracked body.

@@ -37,9 +37,10 @@
 // history live (ForceModel::compute every iteration, bonds breaking as they pass their
 // critical stretch: the snap to the post-snap branch, a dynamic jump at one load level, as
 // the paper's scheme relaxes at fixed load) until the residual is under solver.tolerance and
-// no bond broke in the last iteration, its residual measured against at least the loaded force
-// of the state before the jump (a specimen that fails in the jump carries next to nothing:
-// against that no state settles). On a cracked body that relaxation settles slowly once
+// no bond broke in the last iteration, its residual measured against at least the largest
+// loaded force of the path's committed states (a specimen that fails in the jump carries next
+// to nothing: against that no state settles, and neither does a later jump of the failed
+// specimen). On a cracked body that relaxation settles slowly once
 // the snap is over (its rate is set by the softest mode), so once no bond has broken for
 // kQuietWindow iterations the state goes to Newton (solver.inner = "newton") with the history
 // of the last live evaluation frozen, as in a normal increment; its converged state is then
@@ -170,8 +171,8 @@ class QuasiStaticSolver {
   } live_;
   int live_it_ = 0;
   double live_damping_ = 0;
-  double loaded_sq_ = 0;  // sum |F_loaded|^2 of the last committed state
-  // A jump's residual is measured against at least the load carried before it.
+  double loaded_sq_ = 0;  // the largest sum |F_loaded|^2 of the committed states
+  // A jump's residual is measured against at least the largest load the path has carried.
   double floor_sq() const { return jumping_ ? loaded_sq_ : 0.0; }
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
   // residual (the runaway test), eta_ unused.

@@ -32,7 +32,7 @@ namespace pdp {
 // sqrt(sum |F_free|^2 / sum |F_loaded|^2) over the present points (the relative residual the
 // ADR and quasi-static tolerances bound), summed per fixed block in block order, over the
 // strips too (core/comm.hpp). A positive `loaded_floor_sq` bounds sum |F_loaded|^2 from below:
-// a quasi-static jump measures its residual against the load carried before it, since a
+// a quasi-static jump measures its residual against the largest load its path carried, since a
 // specimen that fails in the jump carries next to nothing, against which no state settles
 // (README "Quasi-static solver"). `loaded_sq`, if given, receives sum |F_loaded|^2.
 inline double relative_residual(const Body& body, const Fields& f, const std::vector<double>& mx,

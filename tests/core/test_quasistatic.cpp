@@ -452,9 +452,9 @@ TEST(QuasiStatic, AJumpsNewtonRoundResumesBitwiseOnAnyThreadCount) {
 
 namespace pdp {
 
-// The relative residual of a jump is measured against at least the loaded force before it: a
-// specimen failing in the jump carries next to nothing, and against that its residual stood
-// at 0.05 for 20,000 passes on coarse 4.2 (README "Quasi-static solver"). The floor only ever
+// The relative residual of a jump is measured against at least the largest loaded force of its
+// path: a specimen failing in the jump carries next to nothing, and against that its residual
+// stood at 0.05 for 20,000 passes on coarse 4.2 (README "Quasi-static solver"). The floor only ever
 // raises the reference; below it the residual is the plain ratio.
 TEST(QuasiStatic, AJumpsResidualHasTheLoadBeforeItAsItsFloor) {
   const Case c = small_compression();
