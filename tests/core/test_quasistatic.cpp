@@ -466,7 +466,7 @@ TEST(QuasiStatic, AJumpsResidualHasTheLoadBeforeItAsItsFloor) {
     if (body.region[i] != 0) at.push_back(i);
   ASSERT_EQ(at.size(), 2u);
   std::vector<double> mx(n, 1.0), my(n, 1.0);
-  mx[at[0]] = my[at[0]] = 0.0;         // loaded: its force is the reaction
+  mx[at[0]] = my[at[0]] = 0.0;           // loaded: its force is the reaction
   f.fx[at[0]] = 3.0, f.fy[at[0]] = 4.0;  // |F_loaded|^2 = 25
   f.fx[at[1]] = 0.5;                     // |F_free|^2 = 0.25
   const std::int64_t block = body.lattice.nx;
