@@ -14,6 +14,7 @@
 #include "io/run_table.hpp"
 #include "materials/rock.hpp"
 #include "model/build_body.hpp"
+#include "solvers/residual.hpp"
 #include "solvers/run.hpp"
 
 namespace pdp {
@@ -324,7 +325,7 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
     EXPECT_THROW(while (!sim.finished()) stopped.push_back(sim.advance()), LimitPoint);
   }
   c.solver.after_limit = AfterLimit::Relax;
-  c.solver.max_iterations = 20000;  // the jump's relaxation is long
+  c.solver.max_jump_iterations = 20000;  // the jump's relaxation is long (about 15,000 passes)
   Simulation sim(c, body_of(c));
   long polls = 0, jump_from = 0, jump_to = 0;
   sim.set_stop([&] { return ++polls, false; });
@@ -368,6 +369,112 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
     EXPECT_EQ(resumed[r].jump, rows[r].jump) << "increment " << r + 1;
   }
   EXPECT_EQ(second.fields().ux, sim.fields().ux);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
+// A jump that does not settle within solver.max_jump_iterations ends the path at the limit
+// point, with an error naming that key (before, the jump shared solver.max_iterations with
+// every attempt and its message named that).
+TEST(QuasiStatic, AJumpPastItsCapEndsThePathNamingTheKey) {
+  Case c = small_compression();
+  c.loading.end = -8.5e-5;
+  c.solver.max_iterations = 4000;
+  c.solver.after_limit = AfterLimit::Relax;
+  c.solver.max_jump_iterations = 300;  // the jump needs about 15,000
+  Simulation sim(c, body_of(c));
+  std::vector<StepRecord> rows;
+  try {
+    while (!sim.finished()) rows.push_back(sim.advance());
+    FAIL() << "the jump settled within 300 passes";
+  } catch (const LimitPoint& e) {
+    EXPECT_NE(std::string(e.what()).find("solver.max_jump_iterations = 300"), std::string::npos)
+        << e.what();
+  }
+  for (const auto& r : rows) EXPECT_FALSE(r.jump);
+  EXPECT_GT(rows.size(), 3u);
+}
+
+// Once a jump's live relaxation breaks no bond for a while its state goes to Newton on the
+// frozen history. On this specimen Newton finds no descent there (the kinks of the histories
+// of the bonds still loading) and the relaxation goes on from where it was handed over: a stop
+// inside that Newton round resumes bitwise, and the path through it does not depend on the
+// thread count.
+TEST(QuasiStatic, AJumpsNewtonRoundResumesBitwiseOnAnyThreadCount) {
+  Case c = small_compression();
+  c.loading.end = -8.5e-5;
+  c.solver.max_iterations = 4000;
+  c.solver.after_limit = AfterLimit::Relax;
+  const int saved = omp_get_max_threads();
+  // 1 thread, then 2: stopped 20 polls after the first Newton round of the jump ends.
+  long begin = 0, end = 0;
+  std::vector<double> ux[2], uy[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    Simulation sim(c, body_of(c));
+    long n = 0;
+    sim.set_stop([&] {
+      ++n;
+      if (t == 0 && begin == 0 && sim.quasistatic()->newton_round()) begin = n;
+      if (t == 0 && begin > 0 && end == 0 && !sim.quasistatic()->newton_round()) end = n;
+      return end > 0 && n == end + 20;
+    });
+    while (!sim.advance().partial) ASSERT_FALSE(sim.finished());
+    ux[t] = sim.fields().ux;
+    uy[t] = sim.fields().uy;
+  }
+  omp_set_num_threads(saved);
+  ASSERT_GT(begin, 0);
+  ASSERT_GT(end, begin + 1);  // the round spans at least two polls: a stop lands inside it
+  EXPECT_EQ(ux[0], ux[1]);
+  EXPECT_EQ(uy[0], uy[1]);
+
+  Simulation first(c, body_of(c));
+  long n = 0;
+  first.set_stop([&] { return ++n == begin + 1; });
+  while (!first.advance().partial) ASSERT_FALSE(first.finished());
+  ASSERT_TRUE(first.quasistatic()->newton_round());
+  std::stringstream checkpoint;
+  first.write_checkpoint(checkpoint);
+  Simulation second(c, body_of(c));
+  second.read_checkpoint(checkpoint);
+  n = 0;  // begin polls done before the stop: end + 19 in all, as above
+  second.set_stop([&] { return ++n == end + 20 - begin; });
+  while (!second.advance().partial) ASSERT_FALSE(second.finished());
+  EXPECT_EQ(second.fields().ux, ux[0]);
+  EXPECT_EQ(second.fields().uy, uy[0]);
+  EXPECT_GT(second.quasistatic()->stats().increments, 0);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
+// The relative residual of a jump is measured against at least the largest loaded force of its
+// path: a specimen failing in the jump carries next to nothing, and against that its residual
+// stood at 0.05 for 20,000 passes on coarse 4.2 (README "Quasi-static solver"). The floor only ever
+// raises the reference; below it the residual is the plain ratio.
+TEST(QuasiStatic, AJumpsResidualHasTheLoadBeforeItAsItsFloor) {
+  const Case c = small_compression();
+  const Body body = body_of(c);
+  const std::int64_t n = body.n();
+  Fields f(n);
+  std::vector<std::int64_t> at;  // two points of the body
+  for (std::int64_t i = 0; i < n && at.size() < 2; ++i)
+    if (body.region[i] != 0) at.push_back(i);
+  ASSERT_EQ(at.size(), 2u);
+  std::vector<double> mx(n, 1.0), my(n, 1.0);
+  mx[at[0]] = my[at[0]] = 0.0;           // loaded: its force is the reaction
+  f.fx[at[0]] = 3.0, f.fy[at[0]] = 4.0;  // |F_loaded|^2 = 25
+  f.fx[at[1]] = 0.5;                     // |F_free|^2 = 0.25
+  const std::int64_t block = body.lattice.nx;
+  double loaded = 0;
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 0.0, &loaded), 0.1);
+  EXPECT_DOUBLE_EQ(loaded, 25.0);
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 100.0), 0.05);  // the floor
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 4.0), 0.1);     // under it
 }
 
 }  // namespace pdp
