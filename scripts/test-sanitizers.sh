@@ -22,9 +22,8 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 cd "$build"
 # Left out: the whole-run physics tests (12000 steps, and the verification plate run to
-# convergence three times: with and without surface correction, and fp32 against fp64), and the
-# quasi-static jump's Newton round run three times to its first hand-off (about 20,000 passes).
-# They run the same force loop, integrators and solvers as the shorter tests (the float sweep
+# convergence three times: with and without surface correction, and fp32 against fp64). They
+# run the same force loop and integrators as the shorter tests (the float sweep
 # included: ForceLoop.*InFloat, test_float_laws), and took most of the sanitizer budget (the
 # fp32 plate alone 124 s of 183).
-ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.|PlateTension\.Fp32Matches|QuasiStatic\.AJumpsNewtonRound)' --output-on-failure -j2 --timeout 900
+ctest -L unit -E '^(IntactCompression\.|SurfaceCorrection/PlateTension\.|PlateTension\.Fp32Matches)' --output-on-failure -j2 --timeout 900

@@ -352,7 +352,6 @@ RunResult execute_run(Case kase, const fs::path& dir, const RunArgs& args) {
     j["increments"] = qs->stats().increments;
     j["cut_increments"] = qs->stats().cuts;
     j["jumps"] = qs->stats().jumps;
-    j["jump_handoffs"] = qs->stats().handoffs;
     j["worst_residual"] = qs->stats().worst_residual;
     j["load_level"] = qs->level();
     j["load_level_unit"] =

@@ -18,8 +18,8 @@ namespace pdp {
 
 // 3: breakage as bits on the uniform grid; 4: the rock law's history in
 // material.history_precision's width (16-bit codes by default); 5: the quasi-static solver's
-// jump past a limit point (solver.after_limit) in its state; 6: the jump's hand-off to Newton
-// (its quiet iterations, its start, the load its residual is measured against) in that state
+// jump past a limit point (solver.after_limit) in its state; 6: the jump's own cap (its start)
+// and the load its residual is measured against, in that state
 inline constexpr std::uint32_t kCheckpointVersion = 6;
 
 struct CheckpointHeader {

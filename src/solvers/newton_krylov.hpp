@@ -61,9 +61,8 @@ class NewtonKrylov {
   };
   // One Newton step from f, whose f.fx/fy hold the trial forces of f.ux/uy and whose
   // relative residual is `residual`: GMRES to a linear residual below eta, then the line
-  // search. Leaves f at the new iterate with its trial forces evaluated. `loaded_floor_sq`:
-  // the residual's floor of the loaded force (solvers/residual.hpp).
-  Step step(Fields& f, ForceModel& forces, double residual, double eta, double loaded_floor_sq = 0);
+  // search. Leaves f at the new iterate with its trial forces evaluated.
+  Step step(Fields& f, ForceModel& forces, double residual, double eta);
 
   static constexpr double kRefactorShare = 0.02;
 

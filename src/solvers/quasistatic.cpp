@@ -24,10 +24,6 @@ constexpr double kRunaway = 2.0;
 // ... once it has spent this fraction of max_iterations: before, a converging ADR rings (its
 // residual can double for a while on a small specimen whose share is a few bonds).
 constexpr int kRunawayAfter = 10;
-// A jump's live relaxation that has broken no bond for this many iterations is over its snap:
-// what is left is to settle, which Newton does in tens of passes where ADR on a cracked body
-// takes thousands.
-constexpr int kQuietWindow = 100;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -72,9 +68,7 @@ QuasiStaticSolver::QuasiStaticSolver(const Case& kase, const Body& body, const L
       uxp_(body.n(), 0.0),
       uyp_(body.n(), 0.0),
       fpx_(body.n(), 0.0),
-      fpy_(body.n(), 0.0),
-      live_{std::vector<double>(body.n(), 0.0), std::vector<double>(body.n(), 0.0),
-            std::vector<double>(body.n(), 0.0), std::vector<double>(body.n(), 0.0)} {
+      fpy_(body.n(), 0.0) {
   intact_ = comm::sum(body.strip, body.bonds()) - body.prebroken;  // prebroken: the whole body's
   if (kase.solver.inner == InnerSolver::Newton) nk_ = std::make_unique<NewtonKrylov>(body, load);
 }
@@ -112,20 +106,7 @@ void QuasiStaticSolver::start_jump(Fields& f) {
   start_attempt(f);
   relax_ = true;
   jumping_ = true;
-  quiet_ = 0;
-  window_ = kQuietWindow;
   jump_start_ = pending_.evaluations;
-}
-
-void QuasiStaticSolver::relax_live(Fields& f) {
-  std::fill(f.vx.begin(), f.vx.end(), 0.0);
-  std::fill(f.vy.begin(), f.vy.end(), 0.0);
-  relax_ = true;
-  first_ = true;
-  it_ = 0;
-  damping_ = 0;
-  quiet_ = 0;
-  window_ = kQuietWindow;
 }
 
 void QuasiStaticSolver::cut(Fields& f, const char* why) {
@@ -144,8 +125,7 @@ void QuasiStaticSolver::cut(Fields& f, const char* why) {
     if (jumping_)
       throw LimitPoint(fmt::format(
           "a limit point at load level {:.6g} that the jump past it did not settle ({}): the "
-          "next level, relaxed with bonds breaking and handed to Newton once they stop, did "
-          "not reach solver.tolerance = {:.3g} with no bond breaking within "
+          "next level, relaxed with bonds breaking, did not reach solver.tolerance = {:.3g} with no bond breaking within "
           "solver.max_jump_iterations = {} passes over the bonds; to look further, raise "
           "solver.max_jump_iterations or loosen solver.tolerance",
           control_.level(), why, tol_, max_jump_it_));
@@ -197,8 +177,8 @@ double QuasiStaticSolver::iterate(Fields& f, ForceModel& forces, std::int64_t& w
   }
   double sums[4];  // over the strips too, in block order (core/comm.hpp)
   comm::block_sums(body_, {&num, &den, &res, &ref}, sums);
-  const double sn = sums[0], sd = sums[1], sr = sums[2], sf = std::max(sums[3], floor_sq());
-  const double residual = sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
+  const double sn = sums[0], sd = sums[1], sr = sums[2];
+  const double residual = floored_ratio(sr, sums[3], floor_sq());
   residual_ = first ? residual : std::min(residual_, residual);  // for the runaway test
   // Converged: leave u as evaluated (live: only once the evaluation broke no bond, so that the
   // forces are those of the committed history at u).
@@ -237,11 +217,11 @@ double QuasiStaticSolver::newton(Fields& f, ForceModel& forces, std::int64_t& wo
     force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
-    residual_ = relative_residual(body_, f, load_.free_x(), load_.free_y(), block, floor_sq());
+    residual_ = relative_residual(body_, f, load_.free_x(), load_.free_y(), block);
     eta_ = 0.1;
     first_ = false;
   } else {
-    const NewtonKrylov::Step s = nk_->step(f, forces, residual_, eta_, floor_sq());
+    const NewtonKrylov::Step s = nk_->step(f, forces, residual_, eta_);
     pending_.evaluations += s.evaluations;
     force_s += s.force_s;
     ++it_;
@@ -327,55 +307,16 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
 
 bool QuasiStaticSolver::jump_step(Fields& f, ForceModel& forces, double residual,
                                   std::int64_t would_break, IncrementResult& out) {
-  if (relax_) {  // the snap: bonds broke as they passed their critical stretch
-    pending_.broken += would_break;
-    intact_ -= would_break;
-    quiet_ = would_break == 0 ? quiet_ + 1 : 0;
-    if (residual < tol_ && would_break == 0) return commit(f, forces, residual, out);
-    if (!std::isfinite(residual)) {
-      cut(f, "the relaxation diverged");
-      return false;
-    }
-  } else if (residual < tol_) {
-    // Newton's equilibrium on the frozen history. Committed, it settles the jump unless its
-    // commit breaks bonds: then the snap goes on, relaxed live from there.
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::int64_t broken = forces.compute(f);
-    pending_.force_s +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++pending_.evaluations;
-    if (broken == 0) return commit(f, forces, residual, out);
-    pending_.broken += broken;
-    intact_ -= broken;
-    relax_live(f);
-    return false;
-  }
-  if (pending_.evaluations - jump_start_ >= max_jump_it_) {
-    cut(f, fmt::format("residual {:.3g}", residual).c_str());
-    return false;
-  }
-  if (!relax_ && (std::isnan(residual) || it_ >= kNewtonSteps)) {
-    // Newton found no equilibrium near (the kinks of the histories of the bonds still
-    // loading leave its linear model no descent): the relaxation goes on from where it was
-    // handed over, as if it had not been, and hands over again after twice the window.
-    f.ux = live_.ux, f.uy = live_.uy, f.vx = live_.vx, f.vy = live_.vy;
-    relax_ = true;
-    first_ = false;
-    it_ = live_it_;
-    damping_ = live_damping_;
-    window_ *= 2;
-  } else if (relax_ && nk_ && quiet_ >= window_) {
-    // Over the snap: Newton settles the state, the history of the last live evaluation frozen.
-    live_.ux = f.ux, live_.uy = f.uy, live_.vx = f.vx, live_.vy = f.vy;
-    live_it_ = it_;
-    live_damping_ = damping_;
-    nk_->refresh(intact_);
-    relax_ = false;
-    first_ = true;
-    it_ = 0;
-    quiet_ = 0;
-    ++pending_.handoffs;
-  }
+  // The snap: bonds broke as they passed their critical stretch.
+  pending_.broken += would_break;
+  intact_ -= would_break;
+  if (residual < tol_ && would_break == 0) return commit(f, forces, residual, out);
+  if (!std::isfinite(residual))
+    cut(f, "the relaxation diverged");
+  else if (pending_.evaluations - jump_start_ >= max_jump_it_)
+    cut(f, fmt::format("residual {:.3g}, {} bonds broken in the last iteration", residual,
+                       would_break)
+               .c_str());
   return false;
 }
 
@@ -385,8 +326,7 @@ bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
   std::int64_t broken = pending_.broken;
   if (!jumping_) {
     // Commit the converged state (same forces, history updated, bonds broken). A jump's
-    // state is committed already: its last evaluation was live, or Newton's commit (in
-    // jump_step), and broke none.
+    // state is committed already: its last evaluation was live and broke none.
     const auto t0 = std::chrono::steady_clock::now();
     broken = forces.compute(f);
     pending_.force_s +=
@@ -410,7 +350,7 @@ bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
   {
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
     double loaded_sq = 0;
-    relative_residual(body_, f, load_.free_x(), load_.free_y(), block, 0.0, &loaded_sq);
+    relative_residual(body_, f, load_.free_x(), load_.free_y(), block, &loaded_sq);
     loaded_sq_ = std::max(loaded_sq_, loaded_sq);
   }
   // Across a jump the path is not smooth: the next attempt starts from the jump's state,
@@ -421,7 +361,6 @@ bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
   pending_.level = control_.level();
   pending_.jump = jumping_;
   stats_.jumps += jumping_;
-  stats_.handoffs += pending_.handoffs;
   ++stats_.increments;
   stats_.evaluations += pending_.evaluations;
   stats_.worst_residual = std::max(stats_.worst_residual, residual);
@@ -437,10 +376,8 @@ void QuasiStaticSolver::write(std::ostream& out) const {
   put(out, intact_), put(out, in_attempt_), put(out, first_), put(out, c.h), put(out, damping_);
   put(out, it_), put(out, pending_), put(out, stats_);
   put(out, residual_), put(out, eta_), put(out, would_break_), put(out, relax_);
-  put(out, newton_failures_), put(out, jumping_), put(out, quiet_), put(out, window_);
-  put(out, jump_start_), put(out, live_it_), put(out, live_damping_), put(out, loaded_sq_);
+  put(out, newton_failures_), put(out, jumping_), put(out, jump_start_), put(out, loaded_sq_);
   for (const auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) put_vec(out, *v);
-  for (const auto* v : {&live_.ux, &live_.uy, &live_.vx, &live_.vy}) put_vec(out, *v);
   if (nk_) nk_->write(out);
 }
 
@@ -451,10 +388,8 @@ void QuasiStaticSolver::read(std::istream& in) {
   get(in, intact_), get(in, in_attempt_), get(in, first_), get(in, c.h), get(in, damping_);
   get(in, it_), get(in, pending_), get(in, stats_);
   get(in, residual_), get(in, eta_), get(in, would_break_), get(in, relax_);
-  get(in, newton_failures_), get(in, jumping_), get(in, quiet_), get(in, window_);
-  get(in, jump_start_), get(in, live_it_), get(in, live_damping_), get(in, loaded_sq_);
+  get(in, newton_failures_), get(in, jumping_), get(in, jump_start_), get(in, loaded_sq_);
   for (auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) get_vec(in, *v);
-  for (auto* v : {&live_.ux, &live_.uy, &live_.vx, &live_.vy}) get_vec(in, *v);
   if (nk_) nk_->read(in);
 }
 

@@ -40,17 +40,10 @@
 // no bond broke in the last iteration, its residual measured against at least the largest
 // loaded force of the path's committed states (a specimen that fails in the jump carries next
 // to nothing: against that no state settles, and neither does a later jump of the failed
-// specimen). On a cracked body that relaxation settles slowly once
-// the snap is over (its rate is set by the softest mode), so once no bond has broken for
-// kQuietWindow iterations the state goes to Newton (solver.inner = "newton") with the history
-// of the last live evaluation frozen, as in a normal increment; its converged state is then
-// committed, and if that commit breaks bonds the jump goes back to live relaxation from there,
-// and so on; a Newton round that fails hands the relaxation back where it took it over (the
-// path is then the one without the round) and the next waits twice as long. (Measured on the
-// coarse paper cases, Newton finds no descent from these states: README "Quasi-static
-// solver".) A jump that has not settled within
-// solver.max_jump_iterations passes over the bonds, all its rounds together, ends the path
-// (LimitPoint naming the key). Its state is committed as a jump row; the next increment
+// specimen). A jump that has not settled within solver.max_jump_iterations passes over the
+// bonds ends the path (LimitPoint naming the key). (Handing a quiet relaxation to Newton on
+// the frozen history was tried and removed: from these post-snap states Newton finds no
+// descent, README "Quasi-static solver".) Its state is committed as a jump row; the next increment
 // starts from it (no extrapolation across the jump) and loading goes on quasi-statically.
 #pragma once
 
@@ -86,14 +79,12 @@ struct IncrementResult {
   int relaxed = 0;          // Newton attempts handed to ADR
   std::int64_t broken = 0;  // directed bonds broken at commit (a jump: during its relaxation)
   bool jump = false;        // reached by a jump past a limit point (solver.after_limit)
-  int handoffs = 0;         // a jump: its quiet relaxed states handed to Newton
   double force_s = 0;       // wall time in the force loop
 };
 
 struct QuasiStaticStats {
   int increments = 0, cuts = 0;
   int jumps = 0;                 // increments reached by a jump past a limit point
-  int handoffs = 0;              // of the jumps' relaxed states to Newton
   std::int64_t evaluations = 0;  // of the converged increments and of the abandoned attempts
   std::int64_t abandoned = 0;    // of the attempts of the increment a limit point ended
   double worst_residual = 0;
@@ -109,8 +100,6 @@ class QuasiStaticSolver {
                  IncrementResult& out);
   bool finished() const { return control_.finished(); }
   double level() const { return control_.level(); }
-  // A jump's state is with Newton (for tests: a stop there must resume bitwise too).
-  bool newton_round() const { return jumping_ && !relax_; }
   const QuasiStaticStats& stats() const { return stats_; }
 
   void write(std::ostream& out) const;
@@ -131,12 +120,10 @@ class QuasiStaticSolver {
   double newton(Fields& f, ForceModel& forces, std::int64_t& would_break, double& force_s);
   void cut(Fields& f, const char* why);
   void start_jump(Fields& f);  // at a limit point with after_limit = relax
-  // One iteration of a jump done: live ADR breaking bonds, or Newton on a frozen history;
-  // true when its state is settled and committed into `out`.
+  // One live ADR iteration of a jump done, bonds breaking; true when its state is settled and
+  // committed into `out`.
   bool jump_step(Fields& f, ForceModel& forces, double residual, std::int64_t would_break,
                  IncrementResult& out);
-  // A jump's live relaxation from the current state, velocities zero.
-  void relax_live(Fields& f);
   bool commit(Fields& f, ForceModel& forces, double residual, IncrementResult& out);
   void restore_converged(Fields& f);  // back to the last committed state, at its level
 
@@ -162,15 +149,7 @@ class QuasiStaticSolver {
   bool relax_ = true;              // this increment iterates by ADR (Newton failed, or not asked)
   int newton_failures_ = 0;        // Newton attempts of this increment that failed
   bool jumping_ = false;           // this attempt is a jump past a limit point
-  int quiet_ = 0;                  // a jump's live iterations since a bond last broke
-  int window_ = 0;                 // ... before its state goes to Newton (doubles on failure)
   int jump_start_ = 0;             // pending_.evaluations when the jump began
-  // The live relaxation a Newton round of a jump took over, resumed if Newton fails.
-  struct LiveState {
-    std::vector<double> ux, uy, vx, vy;
-  } live_;
-  int live_it_ = 0;
-  double live_damping_ = 0;
   double loaded_sq_ = 0;  // the largest sum |F_loaded|^2 of the committed states
   // A jump's residual is measured against at least the largest load the path has carried.
   double floor_sq() const { return jumping_ ? loaded_sq_ : 0.0; }

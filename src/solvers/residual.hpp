@@ -29,15 +29,22 @@ inline void add_residual_terms(const Fields& f, const std::vector<double>& mx,
 
 namespace pdp {
 
+// sqrt(free_sq / loaded_sq), loaded_sq raised to at least floor_sq (a quasi-static jump measures
+// its residual against the largest loaded force of its path: a specimen failing in the jump
+// carries next to nothing, against which no state settles; solvers/quasistatic.hpp); the plain
+// norm when nothing is loaded.
+inline double floored_ratio(double free_sq, double loaded_sq, double floor_sq = 0) {
+  const double sf = std::max(loaded_sq, floor_sq);
+  return sf > 0 ? std::sqrt(free_sq / sf) : std::sqrt(free_sq);
+}
+
 // sqrt(sum |F_free|^2 / sum |F_loaded|^2) over the present points (the relative residual the
 // ADR and quasi-static tolerances bound), summed per fixed block in block order, over the
-// strips too (core/comm.hpp). A positive `loaded_floor_sq` bounds sum |F_loaded|^2 from below:
-// a quasi-static jump measures its residual against the largest load its path carried, since a
-// specimen that fails in the jump carries next to nothing, against which no state settles
-// (README "Quasi-static solver"). `loaded_sq`, if given, receives sum |F_loaded|^2.
+// strips too (core/comm.hpp). `loaded_sq`, if given, receives sum |F_loaded|^2 (a quasi-static
+// jump measures its residual against the largest of the path: solvers/quasistatic.hpp).
 inline double relative_residual(const Body& body, const Fields& f, const std::vector<double>& mx,
                                 const std::vector<double>& my, std::int64_t block,
-                                double loaded_floor_sq = 0, double* loaded_sq = nullptr) {
+                                double* loaded_sq = nullptr) {
   const std::int64_t n = std::int64_t(f.ux.size());
   const std::int64_t blocks = (n + block - 1) / block;
   std::vector<double> res(blocks, 0.0), ref(blocks, 0.0);
@@ -50,9 +57,8 @@ inline double relative_residual(const Body& body, const Fields& f, const std::ve
   }
   double sums[2];
   comm::block_sums(body, {&res, &ref}, sums);
-  const double sr = sums[0], sf = std::max(sums[1], loaded_floor_sq);
   if (loaded_sq) *loaded_sq = sums[1];
-  return sf > 0 ? std::sqrt(sr / sf) : std::sqrt(sr);
+  return floored_ratio(sums[0], sums[1]);
 }
 
 }  // namespace pdp

@@ -397,57 +397,6 @@ TEST(QuasiStatic, AJumpPastItsCapEndsThePathNamingTheKey) {
   EXPECT_GT(rows.size(), 3u);
 }
 
-// Once a jump's live relaxation breaks no bond for a while its state goes to Newton on the
-// frozen history. On this specimen Newton finds no descent there (the kinks of the histories
-// of the bonds still loading) and the relaxation goes on from where it was handed over: a stop
-// inside that Newton round resumes bitwise, and the path through it does not depend on the
-// thread count.
-TEST(QuasiStatic, AJumpsNewtonRoundResumesBitwiseOnAnyThreadCount) {
-  Case c = small_compression();
-  c.loading.end = -8.5e-5;
-  c.solver.max_iterations = 4000;
-  c.solver.after_limit = AfterLimit::Relax;
-  const int saved = omp_get_max_threads();
-  // 1 thread, then 2: stopped 20 polls after the first Newton round of the jump ends.
-  long begin = 0, end = 0;
-  std::vector<double> ux[2], uy[2];
-  for (int t = 0; t < 2; ++t) {
-    omp_set_num_threads(t + 1);
-    Simulation sim(c, body_of(c));
-    long n = 0;
-    sim.set_stop([&] {
-      ++n;
-      if (t == 0 && begin == 0 && sim.quasistatic()->newton_round()) begin = n;
-      if (t == 0 && begin > 0 && end == 0 && !sim.quasistatic()->newton_round()) end = n;
-      return end > 0 && n == end + 20;
-    });
-    while (!sim.advance().partial) ASSERT_FALSE(sim.finished());
-    ux[t] = sim.fields().ux;
-    uy[t] = sim.fields().uy;
-  }
-  omp_set_num_threads(saved);
-  ASSERT_GT(begin, 0);
-  ASSERT_GT(end, begin + 1);  // the round spans at least two polls: a stop lands inside it
-  EXPECT_EQ(ux[0], ux[1]);
-  EXPECT_EQ(uy[0], uy[1]);
-
-  Simulation first(c, body_of(c));
-  long n = 0;
-  first.set_stop([&] { return ++n == begin + 1; });
-  while (!first.advance().partial) ASSERT_FALSE(first.finished());
-  ASSERT_TRUE(first.quasistatic()->newton_round());
-  std::stringstream checkpoint;
-  first.write_checkpoint(checkpoint);
-  Simulation second(c, body_of(c));
-  second.read_checkpoint(checkpoint);
-  n = 0;  // begin polls done before the stop: end + 19 in all, as above
-  second.set_stop([&] { return ++n == end + 20 - begin; });
-  while (!second.advance().partial) ASSERT_FALSE(second.finished());
-  EXPECT_EQ(second.fields().ux, ux[0]);
-  EXPECT_EQ(second.fields().uy, uy[0]);
-  EXPECT_GT(second.quasistatic()->stats().increments, 0);
-}
-
 }  // namespace pdp
 
 namespace pdp {
@@ -471,10 +420,11 @@ TEST(QuasiStatic, AJumpsResidualHasTheLoadBeforeItAsItsFloor) {
   f.fx[at[1]] = 0.5;                     // |F_free|^2 = 0.25
   const std::int64_t block = body.lattice.nx;
   double loaded = 0;
-  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 0.0, &loaded), 0.1);
+  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, &loaded), 0.1);
   EXPECT_DOUBLE_EQ(loaded, 25.0);
-  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 100.0), 0.05);  // the floor
-  EXPECT_DOUBLE_EQ(relative_residual(body, f, mx, my, block, 4.0), 0.1);     // under it
+  EXPECT_DOUBLE_EQ(floored_ratio(0.25, loaded, 100.0), 0.05);  // the floor
+  EXPECT_DOUBLE_EQ(floored_ratio(0.25, loaded, 4.0), 0.1);     // under it
+  EXPECT_DOUBLE_EQ(floored_ratio(0.25, 0.0), 0.5);             // nothing loaded: the norm
 }
 
 }  // namespace pdp
