@@ -90,7 +90,10 @@ void rock_elastic(benchmark::State& s) { force_loop<RockElasticLaw>(s, "rock"); 
 
 BENCHMARK(pmb)->Args({250000, 4})->Args({250000, 3})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_irreversible)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(rock_irreversible_damaged)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(rock_irreversible_damaged)
+    ->Args({250000, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(rock_irreversible_fp32)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(rock_elastic)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(adr_step)->Args({250000, 4})->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -79,7 +79,8 @@ int bench_command(const BenchArgs& args) {
   // (the others took the linear band alone), and of bonds whose history is not fresh.
   const LawPaths paths = sim.law_paths();
   j["law_chunk_share"] = double(paths.law_chunks) / double(std::max<std::int64_t>(1, paths.chunks));
-  j["stale_bond_share"] = double(paths.stale_bonds) / double(std::max<std::int64_t>(1, paths.bonds));
+  j["stale_bond_share"] =
+      double(paths.stale_bonds) / double(std::max<std::int64_t>(1, paths.bonds));
   j["force_fraction"] = sim.timings().force_s / (sim.timings().force_s + sim.timings().update_s);
   j["seconds_per_step"] = seconds / args.steps;
   j["setup_s"] = setup_s;  // lattice, stencil, flaw cuts, surface correction, solver state

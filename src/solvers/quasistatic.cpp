@@ -125,8 +125,9 @@ void QuasiStaticSolver::cut(Fields& f, const char* why) {
     if (jumping_)
       throw LimitPoint(fmt::format(
           "a limit point at load level {:.6g} that the jump past it did not settle ({}): the "
-          "next level, relaxed with bonds breaking, did not reach solver.tolerance = {:.3g} with no bond breaking within "
-          "solver.max_jump_iterations = {} passes over the bonds; to look further, raise "
+          "next level, relaxed with bonds breaking, did not reach solver.tolerance = {:.3g} with "
+          "no bond breaking within solver.max_jump_iterations = {} passes over the bonds; to "
+          "look further, raise "
           "solver.max_jump_iterations or loosen solver.tolerance",
           control_.level(), why, tol_, max_jump_it_));
     throw LimitPoint(
@@ -314,9 +315,9 @@ bool QuasiStaticSolver::jump_step(Fields& f, ForceModel& forces, double residual
   if (!std::isfinite(residual))
     cut(f, "the relaxation diverged");
   else if (pending_.evaluations - jump_start_ >= max_jump_it_)
-    cut(f, fmt::format("residual {:.3g}, {} bonds broken in the last iteration", residual,
-                       would_break)
-               .c_str());
+    cut(f,
+        fmt::format("residual {:.3g}, {} bonds broken in the last iteration", residual, would_break)
+            .c_str());
   return false;
 }
 

@@ -150,7 +150,7 @@ class QuasiStaticSolver {
   int newton_failures_ = 0;        // Newton attempts of this increment that failed
   bool jumping_ = false;           // this attempt is a jump past a limit point
   int jump_start_ = 0;             // pending_.evaluations when the jump began
-  double loaded_sq_ = 0;  // the largest sum |F_loaded|^2 of the committed states
+  double loaded_sq_ = 0;           // the largest sum |F_loaded|^2 of the committed states
   // A jump's residual is measured against at least the largest load the path has carried.
   double floor_sq() const { return jumping_ ? loaded_sq_ : 0.0; }
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
