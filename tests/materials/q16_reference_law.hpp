@@ -12,10 +12,15 @@
 
 namespace pdp::test {
 
-// A code's stretch, s1 + q d rounded once as the vectorised force loop has always computed it
-// (g++ contracts Q16Extremes::decode to an fma there), 0 for code 0.
+// A code's stretch as the force loop computes Q16Extremes::decode, 0 for code 0: where the
+// target has FMA (the Release build's -march=native here) g++ contracts s1 + q d to one fma,
+// rounded once; without it (the sanitizer build) the product and the sum are rounded apart.
 inline double code_stretch(std::uint32_t q, double s1, double d) {
+#ifdef __FMA__
   return q == 0 ? 0.0 : std::fma(double(q), d, s1);
+#else
+  return q == 0 ? 0.0 : s1 + double(q) * d;
+#endif
 }
 
 template <class T = double>
