@@ -35,6 +35,16 @@ Case small_plate() {
   return c;
 }
 
+// The same plate of the rock law, compressed fast enough to break bonds within its steps.
+Case small_rock_plate() {
+  Case c = small_plate();
+  c.material.model = MaterialModel::Rock;
+  c.material.ft = 2e6;
+  c.material.fc = 20e6;
+  c.loading.rate = -4e-7;
+  return c;
+}
+
 Body body_of(const Case& c) {
   const auto g = case_geometry(c);
   return build_body(c, g.specimen, g.flaws);
@@ -98,11 +108,7 @@ TEST_P(EachPrecision, SameResultWithOneAndTwoThreads) {
 
 // The rock law (irreversible, 16-bit history: band path and law), through breakage.
 TEST_P(EachPrecision, RockLawSameResultWithOneAndTwoThreads) {
-  Case c = small_plate();
-  c.material.model = MaterialModel::Rock;
-  c.material.ft = 2e6;
-  c.material.fc = 20e6;
-  c.loading.rate = -4e-7;
+  Case c = small_rock_plate();
   c.solver.precision = GetParam();
   const ThreadRun one = run_on_threads(c, 1), two = run_on_threads(c, 2);
   EXPECT_GT(one.broken, 0);
@@ -114,11 +120,7 @@ TEST_P(EachPrecision, RockLawSameResultWithOneAndTwoThreads) {
 // the float copies of the displacements are made afresh from ux at every evaluation, so the
 // checkpoint (whose case hash holds solver.precision) needs nothing more.
 TEST_P(EachPrecision, CheckpointResumeIsBitwise) {
-  Case c = small_plate();
-  c.material.model = MaterialModel::Rock;
-  c.material.ft = 2e6;
-  c.material.fc = 20e6;
-  c.loading.rate = -4e-7;
+  Case c = small_rock_plate();
   c.solver.precision = GetParam();
   Simulation whole(c, body_of(c));
   for (int s = 0; s < c.solver.steps; ++s) whole.advance();
