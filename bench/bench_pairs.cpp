@@ -1,21 +1,24 @@
 // Google Benchmark of the bare PMB sweep of a uniform grid (no integrator, no bits, every bond
 // intact, edge coefficients left out): each directed bond evaluated on its own, as the force loop
 // does, against each unique pair evaluated once (issue 11: how far the pair-once idea can take
-// a full step). Items are directed bonds, so items/s = directed bond updates per second.
+// a full step; README "Speed and memory", *Each unique pair once*). Items are directed bonds, so
+// items/s = directed bond updates per second.
 //  * directed: rows in parallel, entry outside, columns inside; point i sums its bonds in entry
 //    order (the force loop's sweep).
-//  * pairs_scatter: the forward half of the stencil only, +f to i and -f to j; j's sums in a
-//    different order (not bitwise the directed sweep).
-//  * pairs_window: bitwise the directed sweep. Per column strip and thread, rows walked down;
-//    each row's pair terms of the forward entries go into a ring of reach + 1 rows (L2), then
-//    each point sums its 68 terms in entry order, the backward ones as -f of its mirror pair:
-//    f_ji = -f_ij exactly (the same stretch, |e| and coefficient), so the same terms in the same
-//    order.
+//  * pairs_scatter (and _strips, in strips of columns): the forward half of the stencil only, +f
+//    to i and -f to j; j's sums in another order (not bitwise the directed sweep).
+//  * pairs_window (and _blocked, _fused): bitwise the directed sweep. Per column strip and
+//    thread, rows walked down; each row's pair terms of the forward entries go into a ring of
+//    reach + 1 rows (L2), then each point sums its 68 terms in entry order, the backward ones as
+//    -f of its mirror pair: f_ji = -f_ij exactly (the same stretch, |e| and coefficient), so the
+//    same terms in the same order.
+//  * pairs_terms_only: the window's pair terms without any sums, the floor of a pair-once sweep.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -39,6 +42,12 @@ Grid grid(long points, int m) {
   g.st = pdp::Stencil::build(dx, m);
   g.K = g.st.size();
   g.H = g.K / 2;
+  // The sweeps take entry k >= K / 2 as the forward half and K - 1 - k as its mirror: the order
+  // by (dj, di) of Stencil::build.
+  for (int k = 0; k < g.K; ++k)
+    if (g.st.mirror[k] != g.K - 1 - k ||
+        (k >= g.H) != (g.st.dj[k] > 0 || (g.st.dj[k] == 0 && g.st.di[k] > 0)))
+      std::abort();
   const int side = int(std::lround(std::sqrt(double(points))));
   g.pad = g.st.reach;
   g.nx = g.ny = side + 2 * g.pad;
@@ -156,6 +165,8 @@ void scatter_sweep(Grid& g, std::vector<std::vector<double>>& halo, int W) {
   }
 }
 
+// GNU vector types (g++, clang): 8 doubles, so that 8 accumulators stay in registers. Written as
+// a = a - s * x like the directed sweep's fx += scale * ex, so that g++ contracts both alike.
 typedef double v8 __attribute__((vector_size(64)));
 inline v8 load8(const double* p) {
   v8 v;
@@ -214,7 +225,7 @@ void gather_blocked(const Grid& g, const double* ts, const double* tx, const dou
 }
 
 // The bitwise variant: strips of W columns, ring of reach + 1 rows of pair terms per strip.
-enum class Sums { Plain, Blocked, None };
+enum class Sums { Plain, Blocked, Fused, None };
 
 void window_sweep(Grid& g, int W, Sums sums) {
   const double* ux = g.ux.data();
@@ -237,25 +248,83 @@ void window_sweep(Grid& g, int W, Sums sums) {
       const int base = lo - reach;  // column of window index 0
       for (int r = r0 - reach; r < r1; ++r) {
         const std::int64_t row0 = std::int64_t(r) * g.nx;
-        // Pair terms of row r, forward entry h = k - B: columns needed by i (row r itself, [lo,
-        // hi)) and by j = i + off ([lo, hi) shifted back by di).
-        for (int h = 0; h < H; ++h) {
-          const int k = B + h, di = g.st.di[k];
+        // Pair terms of row r, forward entry h = k - B, columns [qa, qb), into the window; with
+        // `sum`, also added to the row's sums as the directed sweep adds them (Sums::Fused).
+        const auto terms = [&](int h, int qa, int qb, bool sum) {
+          const int k = B + h;
           const double xix = g.st.xi_x[k], xiy = g.st.xi_y[k], len = g.st.len[k], ck = g.coef[k];
           const std::ptrdiff_t off = g.off[k];
-          const int c0 = lo - std::max(di, 0), c1 = hi + std::max(-di, 0);
           double* ws = ts.data() + at(r, h) - base;
           double* wx = tx.data() + at(r, h) - base;
           double* wy = ty.data() + at(r, h) - base;
+          double *sx = ax.data() - lo, *sy = ay.data() - lo;
+          if (sum) {
 #pragma omp simd
-          for (int q = c0; q < c1; ++q) {
-            const std::int64_t i = row0 + q;
-            const Term tm =
-                pmb(g.c, g.s0, xix, xiy, len, ck, ux[i + off] - ux[i], uy[i + off] - uy[i]);
-            ws[q] = tm.s;
-            wx[q] = tm.x;
-            wy[q] = tm.y;
+            for (int q = qa; q < qb; ++q) {
+              const std::int64_t i = row0 + q;
+              const Term tm =
+                  pmb(g.c, g.s0, xix, xiy, len, ck, ux[i + off] - ux[i], uy[i + off] - uy[i]);
+              ws[q] = tm.s;
+              wx[q] = tm.x;
+              wy[q] = tm.y;
+              sx[q] += tm.s * tm.x;
+              sy[q] += tm.s * tm.y;
+            }
+          } else {
+#pragma omp simd
+            for (int q = qa; q < qb; ++q) {
+              const std::int64_t i = row0 + q;
+              const Term tm =
+                  pmb(g.c, g.s0, xix, xiy, len, ck, ux[i + off] - ux[i], uy[i + off] - uy[i]);
+              ws[q] = tm.s;
+              wx[q] = tm.x;
+              wy[q] = tm.y;
+            }
           }
+        };
+        // The columns of entry h needed by i (row r itself, [lo, hi)) and by j = i + off
+        // ([lo, hi) shifted back by di).
+        const auto c0 = [&](int h) { return lo - std::max(g.st.di[B + h], 0); };
+        const auto c1 = [&](int h) { return hi + std::max(-g.st.di[B + h], 0); };
+        const bool fused = sums == Sums::Fused && r >= r0;
+        for (int h = 0; h < H; ++h)
+          if (!fused || g.st.dj[B + h] == 0) terms(h, c0(h), c1(h), false);
+        if (fused) {
+          // Backward entries from the window, then the forward ones: those of row r's own
+          // (dj = 0) from the window, the rest computed here and added at once.
+          std::fill(ax.begin(), ax.end(), 0.0);
+          std::fill(ay.begin(), ay.end(), 0.0);
+          const int n = hi - lo;
+          const auto add = [&](std::size_t a, bool back) {
+            const double *ws = ts.data() + a, *wx = tx.data() + a, *wy = ty.data() + a;
+            if (back) {
+#pragma omp simd
+              for (int q = 0; q < n; ++q) {
+                ax[q] -= ws[q] * wx[q];
+                ay[q] -= ws[q] * wy[q];
+              }
+            } else {
+#pragma omp simd
+              for (int q = 0; q < n; ++q) {
+                ax[q] += ws[q] * wx[q];
+                ay[q] += ws[q] * wy[q];
+              }
+            }
+          };
+          for (int k = 0; k < B; ++k)
+            add(at(r + g.st.dj[k], g.st.mirror[k] - B) + (lo + g.st.di[k] - base), true);
+          for (int h = 0; h < H; ++h) {
+            if (g.st.dj[B + h] == 0) {
+              add(at(r, h) + (lo - base), false);
+              continue;
+            }
+            terms(h, c0(h), lo, false);
+            terms(h, lo, hi, true);
+            terms(h, hi, c1(h), false);
+          }
+          std::memcpy(fx + row0 + lo, ax.data(), sizeof(double) * n);
+          std::memcpy(fy + row0 + lo, ay.data(), sizeof(double) * n);
+          continue;
         }
         if (r < r0) continue;
         if (sums == Sums::None) continue;
@@ -313,7 +382,7 @@ void check(benchmark::State& state, const Grid& g, const std::vector<double>& rx
   if (bitwise && differ) state.SkipWithError("not bitwise the directed sweep");
 }
 
-enum class Variant { Directed, Scatter, ScatterStrips, Window, Blocked, TermsOnly };
+enum class Variant { Directed, Scatter, ScatterStrips, Window, Blocked, Fused, TermsOnly };
 
 void run(benchmark::State& state, Variant v, int W = 0) {
   Grid g = grid(state.range(0), int(state.range(1)));
@@ -337,6 +406,9 @@ void run(benchmark::State& state, Variant v, int W = 0) {
       case Variant::Blocked:
         window_sweep(g, W, Sums::Blocked);
         break;
+      case Variant::Fused:
+        window_sweep(g, W, Sums::Fused);
+        break;
       case Variant::TermsOnly:
         window_sweep(g, W, Sums::None);
         break;
@@ -359,6 +431,7 @@ void pairs_scatter(benchmark::State& s) { run(s, Variant::Scatter); }
 void pairs_scatter_strips(benchmark::State& s) { run(s, Variant::ScatterStrips, int(s.range(2))); }
 void pairs_window(benchmark::State& s) { run(s, Variant::Window, int(s.range(2))); }
 void pairs_window_blocked(benchmark::State& s) { run(s, Variant::Blocked, int(s.range(2))); }
+void pairs_window_fused(benchmark::State& s) { run(s, Variant::Fused, int(s.range(2))); }
 void pairs_terms_only(benchmark::State& s) { run(s, Variant::TermsOnly, int(s.range(2))); }
 
 // Args: points, m (and the strip width in columns).
@@ -371,6 +444,11 @@ BENCHMARK(pairs_scatter_strips)
 BENCHMARK(pairs_window)->Args({250000, 4, 128})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pairs_window_blocked)
     ->Args({250000, 4, 64})
+    ->Args({250000, 4, 128})
+    ->Args({250000, 4, 256})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(pairs_window_fused)
     ->Args({250000, 4, 128})
     ->Args({250000, 4, 256})
     ->Unit(benchmark::kMillisecond)
