@@ -14,30 +14,44 @@ namespace pdp::pipeline {
 
 namespace {
 
-// Linear interpolation of (x, y) at x = at, x non-decreasing and at within [x.front(), x.back()].
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  const auto hi = std::upper_bound(x.begin(), x.end(), at);
-  if (hi == x.end()) return y.back();
-  if (hi == x.begin()) return y.front();
-  const std::size_t j = std::size_t(hi - x.begin()), i = j - 1;
-  const double w = x[j] > x[i] ? (at - x[i]) / (x[j] - x[i]) : 0.0;
-  return y[i] + w * (y[j] - y[i]);
+// A piecewise-linear curve's value just right (`right` = true) or just left of `at` (x
+// non-decreasing, at within [x.front(), x.back()]). The two differ only where rows share a
+// strain (a vertical drop); elsewhere both are the linear interpolation.
+double value_at(const std::vector<double>& x, const std::vector<double>& y, double at, bool right) {
+  const auto it = right ? std::upper_bound(x.begin(), x.end(), at)
+                        : std::lower_bound(x.begin(), x.end(), at);
+  if (it == x.end()) return y.back();
+  if (it == x.begin()) return y.front();
+  const std::size_t j = std::size_t(it - x.begin()), i = j - 1;
+  return y[i] + (at - x[i]) / (x[j] - x[i]) * (y[j] - y[i]);
 }
 
 }  // namespace
 
-std::optional<double> curve_l2_error(const Curve& curve, const Curve& ref, double strain_end,
-                                     int samples) {
+std::optional<double> curve_l2_error(const Curve& curve, const Curve& ref, double strain_end) {
   for (const Curve* c : {&curve, &ref})
     if (c->strain.empty() || c->strain.back() < strain_end * (1 - 1e-12) || c->strain.front() > 0.0)
       return std::nullopt;
+  // Every row of either curve is a breakpoint: between two, both curves and their difference
+  // are linear, so the integrals of squares are exact (h (a^2 + a b + b^2) / 3). Sampling on a
+  // fixed grid instead missed a drop (a quasi-static jump: one increment of min_increment)
+  // that fell between two samples, or counted it a whole sample wide.
+  std::vector<double> at{0.0, strain_end};
+  for (const Curve* c : {&curve, &ref})
+    for (double e : c->strain)
+      if (e > 0.0 && e < strain_end) at.push_back(e);
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
   double diff = 0, norm = 0;
-  for (int k = 0; k < samples; ++k) {
-    const double e = strain_end * k / (samples - 1);
-    const double s = interpolate(curve.strain, curve.stress, e);
-    const double r = interpolate(ref.strain, ref.stress, e);
-    diff += (s - r) * (s - r);
-    norm += r * r;
+  for (std::size_t k = 0; k + 1 < at.size(); ++k) {
+    const double a = at[k], b = at[k + 1];
+    const double s0 = value_at(curve.strain, curve.stress, a, true);
+    const double s1 = value_at(curve.strain, curve.stress, b, false);
+    const double r0 = value_at(ref.strain, ref.stress, a, true);
+    const double r1 = value_at(ref.strain, ref.stress, b, false);
+    const double d0 = s0 - r0, d1 = s1 - r1;
+    diff += (b - a) * (d0 * d0 + d0 * d1 + d1 * d1) / 3;
+    norm += (b - a) * (r0 * r0 + r0 * r1 + r1 * r1) / 3;
   }
   return norm > 0 ? std::sqrt(diff / norm) : std::sqrt(diff);
 }

@@ -14,11 +14,11 @@ struct Curve {
   std::vector<double> strain, stress;
 };
 
-// Relative L2 error of `curve` against `ref` over strain in [0, strain_end]: both interpolated
-// linearly on `samples` equally spaced strains, sqrt(sum (s - s_ref)^2 / sum s_ref^2). Empty
-// when either curve ends before strain_end (it cannot be compared there).
-std::optional<double> curve_l2_error(const Curve& curve, const Curve& ref, double strain_end,
-                                     int samples = 2001);
+// Relative L2 error of `curve` against `ref` over strain in [0, strain_end], both read as
+// piecewise linear between their rows: sqrt(int (s - s_ref)^2 / int s_ref^2), integrated
+// exactly. Rows at one strain are a vertical drop. Empty when either curve ends before
+// strain_end (it cannot be compared there).
+std::optional<double> curve_l2_error(const Curve& curve, const Curve& ref, double strain_end);
 
 // Share of points whose damage differs by more than `threshold` between two frames of the same
 // points; empty when the point counts differ (different grids: no point-by-point comparison).

@@ -160,10 +160,19 @@ Errors compare(const Answers& a, const Answers& ref, double strain_end) {
            pipeline::relative_error(a.peak_strain, ref.peak_strain),
            pipeline::curve_l2_error(a.curve, ref.curve, strain_end),
            pipeline::damage_share(a.damage, ref.damage), ""};
-  if (!e.curve) e.note = fmt::format("curve ends before strain {:.4g}", strain_end);
-  if (!e.damage)
-    e.note += std::string(e.note.empty() ? "" : "; ") +
-              "other points than the reference's: damage not compared";
+  auto add = [&e](const std::string& note) { e.note += (e.note.empty() ? "" : "; ") + note; };
+  if (!e.curve) add(fmt::format("curve ends before strain {:.4g}", strain_end));
+  // The final frames are compared: at another end load (a quasi-static setting's loading.end
+  // short of the fixed scheme's end) they are two states of a growing crack, not one state
+  // computed twice.
+  const double end = a.curve.strain.back(), ref_end = ref.curve.strain.back();
+  if (!e.damage) {
+    add("other points than the reference's: damage not compared");
+  } else if (std::fabs(end - ref_end) > 1e-9 * std::fabs(ref_end)) {
+    e.damage.reset();
+    add(fmt::format("ends at strain {:.4g} (the reference: {:.4g}): damage not compared", end,
+                    ref_end));
+  }
   return e;
 }
 
@@ -238,12 +247,13 @@ int accuracy_command(const AccuracyArgs& args) {
       "to the reference the peak stress changes by {:.3g}, the peak "
       "strain by {:.3g}, the curve (relative L2 up to strain {:.4g}, {:.0f} % past the peak) by "
       "{}, "
-      "and a share {} of the points changes damage by more than 0.5. With errors about "
+      "and a share {} of the points changes damage by more than 0.5{}. With errors about "
       "proportional to the rate (the tolerance) these changes estimate the reference's own error: "
       "smaller errors in accuracy.csv are not resolved.\n",
       settings[0].label, what, settings[1].label,
       args.reference.empty() ? " at twice the rate" : "", u.peak_stress, u.peak_strain, strain_end,
-      100 * args.past_peak, cell(u.curve), cell(u.damage));
+      100 * args.past_peak, u.curve ? cell(u.curve) : "(not compared)",
+      u.damage ? cell(u.damage) : "(not compared)", u.note.empty() ? "" : " (" + u.note + ")");
   write_file_atomic(args.out / "reference.txt", judged);
   std::cout << csv << "\n" << judged;
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end checks of `pdpipe accuracy` on a small intact compression: accuracy.csv has one row
 # per setting (reference, its neighbour at twice the rate, the other rates, the --setting ones)
-# with the reference's errors 0; a --setting on another grid is compared without its damage map;
+# with the reference's errors 0; a --setting on another grid, or ending at another load, is
+# compared without its damage map;
 # the Pareto plots are written; a rerun reuses the finished runs; a bad value or unknown key is refused;
 # a setting can be the reference (--reference), judged by the first --setting.
 # Usage: test_accuracy.sh PDPIPE SOURCE_DIR
@@ -62,6 +63,10 @@ csv=$work/accqs/accuracy.csv
 cut -d, -f1 "$csv" | tr '\n' ' ' | grep -qx 'label qsref qs adr-rate4e-07 ' \
   || fail "rows with --reference: $(cut -d, -f1 "$csv" | tr '\n' ' ')"
 grep -q '^qsref,quasistatic,.*,0,0,0,0,$' "$csv" || fail "reference row: $(grep qsref "$csv")"
+# The fixed scheme ends at 1.5e-4 m, the reference at 5e-5 m: final damage maps of two loads,
+# not compared.
+grep -q '^adr-rate4e-07,adr,.*,,ends at strain 0.0075 (the reference: 0.0025): damage not compared$' \
+  "$csv" || fail "damage at another end load: $(grep adr-rate4e-07 "$csv")"
 grep -q 'reference: qsref (quasistatic, tolerance 1e-06, increments up to 1e-05). .*judged by its neighbour qs:' \
   "$work/accqs/reference.txt" || fail "$(cat "$work/accqs/reference.txt")"
 if "$pdpipe" accuracy "$work/small.toml" -o "$work/bad" --reference "qsref:$qs" 2> "$work/err6.txt"; then
