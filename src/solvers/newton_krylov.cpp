@@ -280,7 +280,8 @@ void NewtonKrylov::precondition(const std::vector<double>& r, std::vector<double
   comm::scatter(body_.strip, sol, z);
 }
 
-NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double residual, double eta) {
+NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double residual, double eta,
+                                      double floor_sq) {
   Step out;
   probe_s_ = 0;
   const std::size_t m = dof_.size();
@@ -375,7 +376,7 @@ NewtonKrylov::Step NewtonKrylov::step(Fields& f, ForceModel& forces, double resi
     out.would_break = forces.trial(f);
     probe_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++out.evaluations;
-    out.residual = relative_residual(body_, f, mx, my, block);
+    out.residual = relative_residual(body_, f, mx, my, block, nullptr, floor_sq);
     if (out.residual <= (1.0 - kArmijo * alpha) * residual) {
       out.descent = true;
       break;

@@ -60,9 +60,10 @@ class NewtonKrylov {
     bool descent = false;          // false: the line search found no decrease of |R|
   };
   // One Newton step from f, whose f.fx/fy hold the trial forces of f.ux/uy and whose
-  // relative residual is `residual`: GMRES to a linear residual below eta, then the line
-  // search. Leaves f at the new iterate with its trial forces evaluated.
-  Step step(Fields& f, ForceModel& forces, double residual, double eta);
+  // relative residual is `residual` (its loaded force raised to at least floor_sq,
+  // floored_ratio): GMRES to a linear residual below eta, then the line search. Leaves f at
+  // the new iterate with its trial forces evaluated.
+  Step step(Fields& f, ForceModel& forces, double residual, double eta, double floor_sq = 0);
 
   static constexpr double kRefactorShare = 0.02;
 

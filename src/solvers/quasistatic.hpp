@@ -151,8 +151,12 @@ class QuasiStaticSolver {
   bool jumping_ = false;           // this attempt is a jump past a limit point
   int jump_start_ = 0;             // pending_.evaluations when the jump began
   double loaded_sq_ = 0;           // the largest sum |F_loaded|^2 of the committed states
-  // A jump's residual is measured against at least the largest load the path has carried.
-  double floor_sq() const { return jumping_ ? loaded_sq_ : 0.0; }
+  // A jump's residual, and that of every increment after the path's first jump, is measured
+  // against at least the largest load the path has carried: past a jump that failed the
+  // specimen, a residual relative to its vanishing reaction held every increment of coarse
+  // §4.1 near min_increment for 3,000 passes each (README "Quasi-static solver"). Before the
+  // first jump there is no floor, so that path is the "stop" run's, bitwise.
+  double floor_sq() const { return jumping_ || stats_.jumps > 0 ? loaded_sq_ : 0.0; }
   // Newton: the residual of the iterate, the GMRES forcing term; ADR: the attempt's least
   // residual (the runaway test), eta_ unused.
   double residual_ = 0, eta_ = 0;

@@ -29,10 +29,10 @@ inline void add_residual_terms(const Fields& f, const std::vector<double>& mx,
 
 namespace pdp {
 
-// sqrt(free_sq / loaded_sq), loaded_sq raised to at least floor_sq (a quasi-static jump measures
-// its residual against the largest loaded force of its path: a specimen failing in the jump
-// carries next to nothing, against which no state settles; solvers/quasistatic.hpp); the plain
-// norm when nothing is loaded.
+// sqrt(free_sq / loaded_sq), loaded_sq raised to at least floor_sq (a quasi-static jump, and
+// every increment after one, measures its residual against the largest loaded force of its
+// path: a specimen failing in the jump carries next to nothing, against which no state
+// settles; solvers/quasistatic.hpp); the plain norm when nothing is loaded.
 inline double floored_ratio(double free_sq, double loaded_sq, double floor_sq = 0) {
   const double sf = std::max(loaded_sq, floor_sq);
   return sf > 0 ? std::sqrt(free_sq / sf) : std::sqrt(free_sq);
@@ -40,11 +40,12 @@ inline double floored_ratio(double free_sq, double loaded_sq, double floor_sq = 
 
 // sqrt(sum |F_free|^2 / sum |F_loaded|^2) over the present points (the relative residual the
 // ADR and quasi-static tolerances bound), summed per fixed block in block order, over the
-// strips too (core/comm.hpp). `loaded_sq`, if given, receives sum |F_loaded|^2 (a quasi-static
-// jump measures its residual against the largest of the path: solvers/quasistatic.hpp).
+// strips too (core/comm.hpp), sum |F_loaded|^2 raised to at least floor_sq (floored_ratio).
+// `loaded_sq`, if given, receives sum |F_loaded|^2 (a quasi-static jump, and every increment
+// after one, measures its residual against the largest of the path: solvers/quasistatic.hpp).
 inline double relative_residual(const Body& body, const Fields& f, const std::vector<double>& mx,
                                 const std::vector<double>& my, std::int64_t block,
-                                double* loaded_sq = nullptr) {
+                                double* loaded_sq = nullptr, double floor_sq = 0) {
   const std::int64_t n = std::int64_t(f.ux.size());
   const std::int64_t blocks = (n + block - 1) / block;
   std::vector<double> res(blocks, 0.0), ref(blocks, 0.0);
@@ -58,7 +59,7 @@ inline double relative_residual(const Body& body, const Fields& f, const std::ve
   double sums[2];
   comm::block_sums(body, {&res, &ref}, sums);
   if (loaded_sq) *loaded_sq = sums[1];
-  return floored_ratio(sums[0], sums[1]);
+  return floored_ratio(sums[0], sums[1], floor_sq);
 }
 
 }  // namespace pdp

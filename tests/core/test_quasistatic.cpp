@@ -375,6 +375,38 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
 
 namespace pdp {
 
+// Past a jump that fails the specimen (here the second, at -8.94e-5 m: 17 MPa to 0.03 MPa) the
+// increments' residual is measured against the largest load of the path, as the jump's is, and
+// loading goes on quasi-statically. Before, each later increment was measured against the
+// vanishing reaction of the failed specimen, never converged, and became a jump of its own
+// (about 5,800 passes each here, 20,000 on coarse §4.1).
+TEST(QuasiStatic, PastAFailingJumpIncrementsConvergeAgainstThePathsLoad) {
+  Case c = small_compression();
+  c.loading.end = -9.1e-5;
+  c.solver.max_iterations = 4000;
+  c.solver.after_limit = AfterLimit::Relax;
+  c.solver.max_jump_iterations = 100000;
+  Simulation sim(c, body_of(c));
+  const auto rows = run_all(sim);
+  const Peak peak = find_peak(rows, Sense::Compression);
+  const auto failed = std::find_if(rows.begin(), rows.end(), [&](const StepRecord& r) {
+    return r.axial_stress * 1e-6 < 0.01 * peak.stress_MPa && r.axial_strain > 0;
+  });
+  ASSERT_NE(failed, rows.end());
+  EXPECT_TRUE(failed->jump);
+  ASSERT_GE(rows.end() - failed, 3);  // increments after the failure
+  for (auto r = failed + 1; r != rows.end(); ++r) {
+    EXPECT_FALSE(r->jump) << "row " << r->step;
+    EXPECT_LT(r->iterations, 3000) << "row " << r->step;
+    EXPECT_LT(r->residual, c.solver.tolerance) << "row " << r->step;
+  }
+  EXPECT_EQ(sim.quasistatic()->level(), c.loading.end);
+}
+
+}  // namespace pdp
+
+namespace pdp {
+
 // A jump that does not settle within solver.max_jump_iterations ends the path at the limit
 // point, with an error naming that key (before, the jump shared solver.max_iterations with
 // every attempt and its message named that).
