@@ -120,7 +120,7 @@ struct SolverSpec {
   InnerSolver inner = InnerSolver::Newton;
   AfterLimit after_limit = AfterLimit::Stop;
   int max_iterations = 20000;  // ADR iterations per attempt
-  int max_jump_iterations = 20000;  // passes over the bonds of one jump past a limit point
+  int max_jump_iterations = 100000;  // passes over the bonds of one jump past a limit point
   double max_broken_share = 1e-3;
   bool surface_correction = true;
   Precision precision = Precision::Fp64;

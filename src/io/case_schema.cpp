@@ -306,8 +306,9 @@ std::vector<KeyDef<Case>> make_case_keys() {
   k.push_back(integer<C>(
       "solver.max_jump_iterations", "-", 1, 1e8,
       "quasi-static, solver.after_limit = \"relax\": passes over the bonds (live ADR "
-      "iterations, Newton's tangents, products and line searches, all its rounds together) "
-      "one jump past a limit point may spend before it ends the path with an error",
+      "iterations) one jump past a limit point may spend before it ends the path with an "
+      "error; a specimen failing in one jump took up to 58,000 (coarse §4.1 at tolerance 1e-4, "
+      "README \"Quasi-static solver\")",
       [](C & c) -> auto& { return c.solver.max_jump_iterations; }));
   k.push_back(number<C>(
       "solver.max_broken_share", "-", Range{0, 1, true, false},

@@ -109,8 +109,8 @@ TEST(ShippedCases, AllLoadAndTheirGeometryIsValid) {
     with_flaws += !c.flaws.empty();
     ++files;
   }
-  EXPECT_GE(files, 8);                 // the bases of 3, 4.2, 4.3; 3 of 4.1; 2 verification
-  EXPECT_EQ(with_flaws, 4);            // the bases of 3, 4.2 and 4.3, and disc-mesh
+  EXPECT_GE(files, 9);                 // the bases of 3, 4.2, 4.3; 3 of 4.1; 2 verification; 4.2 qs
+  EXPECT_EQ(with_flaws, 5);            // the bases of 3, 4.2 and 4.3, disc-mesh, 4.2 alpha 45 qs
   EXPECT_GE(variants, 15);             // 4 of 3, 7 of 4.2, 4 of 4.3, the §4.1 open choices
   EXPECT_EQ(variants_with_flaws, 15);  // every variant of 3, 4.2 and 4.3
 }
