@@ -24,6 +24,9 @@ constexpr double kRunaway = 2.0;
 // ... once it has spent this fraction of max_iterations: before, a converging ADR rings (its
 // residual can double for a while on a small specimen whose share is a few bonds).
 constexpr int kRunawayAfter = 10;
+// A jump that leaves the loaded force under this share of the largest of the path has failed
+// the specimen (coarse §4.1 and §4.2: under 0.1 %).
+constexpr double kFailedLoadShare = 0.01;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -249,7 +252,10 @@ bool QuasiStaticSolver::increment(Fields& f, ForceModel& forces, const std::func
     jumping_ = false;
     control_.begin_increment();
     if (nk_) nk_->refresh(intact_);
-    relax_ = !nk_;
+    // A failed specimen's fragments are free: its tangent is singular, Newton fails every
+    // increment and each then crept on at min_increment by ADR (coarse §4.2: 37 increments a
+    // minute, 3e-7 strain each). ADR from the start lets quick increments double.
+    relax_ = !nk_ || failed_;
     newton_failures_ = 0;
     start_attempt(f);
   }
@@ -353,6 +359,7 @@ bool QuasiStaticSolver::commit(Fields& f, ForceModel& forces, double residual,
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
     double loaded_sq = 0;
     relative_residual(body_, f, load_.free_x(), load_.free_y(), block, &loaded_sq);
+    if (jumping_ && loaded_sq < kFailedLoadShare * kFailedLoadShare * loaded_sq_) failed_ = true;
     loaded_sq_ = std::max(loaded_sq_, loaded_sq);
   }
   // Across a jump the path is not smooth: the next attempt starts from the jump's state,
@@ -379,6 +386,7 @@ void QuasiStaticSolver::write(std::ostream& out) const {
   put(out, it_), put(out, pending_), put(out, stats_);
   put(out, residual_), put(out, eta_), put(out, would_break_), put(out, relax_);
   put(out, newton_failures_), put(out, jumping_), put(out, jump_start_), put(out, loaded_sq_);
+  put(out, failed_);
   for (const auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) put_vec(out, *v);
   if (nk_) nk_->write(out);
 }
@@ -391,6 +399,7 @@ void QuasiStaticSolver::read(std::istream& in) {
   get(in, it_), get(in, pending_), get(in, stats_);
   get(in, residual_), get(in, eta_), get(in, would_break_), get(in, relax_);
   get(in, newton_failures_), get(in, jumping_), get(in, jump_start_), get(in, loaded_sq_);
+  get(in, failed_);
   for (auto* v : {&ux0_, &uy0_, &uxp_, &uyp_, &fpx_, &fpy_}) get_vec(in, *v);
   if (nk_) nk_->read(in);
 }

@@ -44,7 +44,10 @@
 // bonds ends the path (LimitPoint naming the key). (Handing a quiet relaxation to Newton on
 // the frozen history was tried and removed: from these post-snap states Newton finds no
 // descent, README "Quasi-static solver".) Its state is committed as a jump row; the next increment
-// starts from it (no extrapolation across the jump) and loading goes on quasi-statically.
+// starts from it (no extrapolation across the jump) and loading goes on quasi-statically,
+// every increment's residual measured against the path's largest load as the jump's is; after
+// a jump that failed the specimen (its load under kFailedLoadShare of the path's largest) the
+// increments are relaxed by ADR from their start, Newton having no stiffness to work with.
 #pragma once
 
 #include <functional>
@@ -151,6 +154,7 @@ class QuasiStaticSolver {
   bool jumping_ = false;           // this attempt is a jump past a limit point
   int jump_start_ = 0;             // pending_.evaluations when the jump began
   double loaded_sq_ = 0;           // the largest sum |F_loaded|^2 of the committed states
+  bool failed_ = false;            // a jump failed the specimen: increments by ADR from then on
   // A jump's residual, and that of every increment after the path's first jump, is measured
   // against at least the largest load the path has carried: past a jump that failed the
   // specimen, a residual relative to its vanishing reaction held every increment of coarse

@@ -376,13 +376,16 @@ TEST(QuasiStatic, JumpPastTheLimitPointGoesOnAndResumesBitwise) {
 namespace pdp {
 
 // Past a jump that fails the specimen (here the second, at -8.94e-5 m: 17 MPa to 0.03 MPa) the
-// increments' residual is measured against the largest load of the path, as the jump's is, and
-// loading goes on quasi-statically. Before, each later increment was measured against the
-// vanishing reaction of the failed specimen, never converged, and became a jump of its own
-// (about 5,800 passes each here, 20,000 on coarse §4.1).
+// increments' residual is measured against the largest load of the path, as the jump's is,
+// and they are relaxed by ADR (the fragments are free: Newton has no stiffness), so loading
+// goes on quasi-statically and quick increments double. Before, each later increment was
+// measured against the vanishing reaction of the failed specimen, never converged and became
+// a jump of its own (about 5,800 passes each here, 20,000 on coarse §4.1); with the floor
+// alone, Newton failed every increment and ADR crept on at min_increment (17 increments from
+// the failure to -1e-4 m here, against 9).
 TEST(QuasiStatic, PastAFailingJumpIncrementsConvergeAgainstThePathsLoad) {
   Case c = small_compression();
-  c.loading.end = -9.1e-5;
+  c.loading.end = -1e-4;
   c.solver.max_iterations = 4000;
   c.solver.after_limit = AfterLimit::Relax;
   c.solver.max_jump_iterations = 100000;
@@ -394,7 +397,8 @@ TEST(QuasiStatic, PastAFailingJumpIncrementsConvergeAgainstThePathsLoad) {
   });
   ASSERT_NE(failed, rows.end());
   EXPECT_TRUE(failed->jump);
-  ASSERT_GE(rows.end() - failed, 3);  // increments after the failure
+  EXPECT_GE(rows.end() - failed, 4);   // increments after the failure
+  EXPECT_LE(rows.end() - failed, 11);  // of which some doubled
   for (auto r = failed + 1; r != rows.end(); ++r) {
     EXPECT_FALSE(r->jump) << "row " << r->step;
     EXPECT_LT(r->iterations, 3000) << "row " << r->step;
