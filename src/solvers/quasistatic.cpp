@@ -25,8 +25,9 @@ constexpr double kRunaway = 2.0;
 // residual can double for a while on a small specimen whose share is a few bonds).
 constexpr int kRunawayAfter = 10;
 // A jump that leaves the loaded force under this share of the largest of the path has failed
-// the specimen (coarse §4.1 and §4.2: under 0.1 %).
-constexpr double kFailedLoadShare = 0.01;
+// the specimen. Measured landings: 0.08 % (coarse §4.1 and §4.2 at tolerance 1e-4), 1.0 % and
+// 1.1 % (at 1e-3); a jump that did not fail the specimen (the wing cracks of §4.2) kept 99 %.
+constexpr double kFailedLoadShare = 0.1;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
