@@ -18,8 +18,8 @@ namespace {
 // non-decreasing, at within [x.front(), x.back()]). The two differ only where rows share a
 // strain (a vertical drop); elsewhere both are the linear interpolation.
 double value_at(const std::vector<double>& x, const std::vector<double>& y, double at, bool right) {
-  const auto it = right ? std::upper_bound(x.begin(), x.end(), at)
-                        : std::lower_bound(x.begin(), x.end(), at);
+  const auto it =
+      right ? std::upper_bound(x.begin(), x.end(), at) : std::lower_bound(x.begin(), x.end(), at);
   if (it == x.end()) return y.back();
   if (it == x.begin()) return y.front();
   const std::size_t j = std::size_t(it - x.begin()), i = j - 1;

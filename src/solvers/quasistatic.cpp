@@ -222,8 +222,8 @@ double QuasiStaticSolver::newton(Fields& f, ForceModel& forces, std::int64_t& wo
     force_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++pending_.evaluations;
     const std::int64_t block = body_.is_mesh() ? kMeshBlock : body_.lattice.nx;
-    residual_ = relative_residual(body_, f, load_.free_x(), load_.free_y(), block, nullptr,
-                                  floor_sq());
+    residual_ =
+        relative_residual(body_, f, load_.free_x(), load_.free_y(), block, nullptr, floor_sq());
     eta_ = 0.1;
     first_ = false;
   } else {
